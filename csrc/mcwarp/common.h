@@ -1,0 +1,41 @@
+/* mcwarp/common.h -- types and small helpers shared by every mcwarp header.
+ *
+ * mcwarp is header-only at its scalar layer: every function here and in the module
+ * headers is `static inline`, has no global state, allocates nothing and does no I/O.
+ * Each function exists in float32 (`_f32`) and float64 (`_f64`); both come from one
+ * body (impl/<module>.inl) compiled twice through the precision kit (impl/prec_begin.h).
+ */
+#ifndef MCWARP_COMMON_H
+#define MCWARP_COMMON_H
+
+#include <math.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "mcwarp/status.h"
+
+#define MCWARP_VERSION_MAJOR 0
+#define MCWARP_VERSION_MINOR 1
+#define MCWARP_VERSION_PATCH 0
+
+#define MCW__DEFINE_TYPES(T, tag)                                                     \
+    /** A point in the plane (a square sample, a disk point). */                       \
+    typedef struct mcw_vec2_##tag { T x, y; } mcw_vec2_##tag;                          \
+    /** A point in space (a direction on the unit sphere). */                          \
+    typedef struct mcw_vec3_##tag { T x, y, z; } mcw_vec3_##tag;                       \
+    /** An orthonormal frame: tangent s, bitangent t, normal n (right-handed). */      \
+    typedef struct mcw_frame_##tag { mcw_vec3_##tag s, t, n; } mcw_frame_##tag;
+MCW__DEFINE_TYPES(float, f32)
+MCW__DEFINE_TYPES(double, f64)
+#undef MCW__DEFINE_TYPES
+
+#define MCW_PREC 32
+#include "mcwarp/impl/prec_begin.h"
+#include "mcwarp/impl/common.inl"
+#include "mcwarp/impl/prec_end.h"
+#define MCW_PREC 64
+#include "mcwarp/impl/prec_begin.h"
+#include "mcwarp/impl/common.inl"
+#include "mcwarp/impl/prec_end.h"
+
+#endif /* MCWARP_COMMON_H */

@@ -1,0 +1,50 @@
+/* mcwarp/impl/cone.inl -- body of mcwarp/cone.h for one precision.
+ *
+ * A cone of half-angle alpha about +z is the spherical cap t = 1 - cos(theta) <= t_max,
+ * t_max = 1 - cos(alpha) = 2 sin^2(alpha / 2).  The size is given as the half-angle,
+ * which float32 holds to full relative precision down to microradians and below; the
+ * cosine of a tiny cone (cos_cutoff) would round to 1 and collapse the cone.  Inside,
+ * everything works in t.  Valid half-angle: 0 < alpha <= pi (alpha = pi is the whole
+ * sphere, pi/2 the hemisphere).  In this scalar API an alpha outside that range gives
+ * NaN from every function; the batch API rejects it with a status.
+ */
+
+/** 1 - cos(half_angle) = 2 sin^2(half_angle / 2), accurate for tiny angles; NaN for a
+ *  half-angle outside (0, pi]. */
+static inline MCW_T MCW_FN(mcw_cone_one_minus_cos)(MCW_T half_angle) {
+    MCW_T s = MCW_SIN(MCW_R(0.5) * half_angle);
+    return half_angle > 0 && half_angle <= MCW_PI ? 2 * s * s : MCW_NAN;
+}
+
+/* Validate a half-angle for the batch kernels: in (0, pi]. */
+static inline int MCW_FN(mcw__param_half_angle)(MCW_T in, MCW_T *out) {
+    *out = in;
+    return !(in > 0 && in <= MCW_PI);
+}
+
+/** Uniform direction in the cone of the given half-angle about +z (density per unit
+ *  solid angle 1 / (2 pi (1 - cos alpha))): t = u.x t_max, sin(theta) = sqrt(t (2 - t)),
+ *  phi = 2 pi u.y (PBRT-v4 Sec. A.5.4, SampleUniformCone, rewritten in t).  u.x is
+ *  clamped to [0, 1 - ulp] so samples stay strictly inside the cap. */
+static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cone)(MCW_VEC2 u, MCW_T half_angle) {
+    MCW_T t = MCW_FN(mcw__clamp_open)(u.x) * MCW_FN(mcw_cone_one_minus_cos)(half_angle);
+    return MCW_FN(mcw__polar_dir)(MCW_FN(mcw__sin_from_t)(t), 1 - t,
+                                  MCW_TWO_PI * MCW_FN(mcw__clamp01)(u.y));
+}
+
+/** Density of mcw_square_to_uniform_cone per unit solid angle: 1 / (2 pi t_max) inside
+ *  the cap (t from (x^2 + y^2) / (1 + z), compared with t_max widened by 8 ulp), else 0. */
+static inline MCW_T MCW_FN(mcw_square_to_uniform_cone_pdf)(MCW_VEC3 w, MCW_T half_angle) {
+    MCW_T t_max = MCW_FN(mcw_cone_one_minus_cos)(half_angle);
+    MCW_T t = MCW_FN(mcw__one_minus_z)(w);
+    return t <= t_max * (1 + MCW_SUPPORT_SLACK) ? MCW_INV_2PI / t_max
+                                                : (t_max == t_max ? MCW_R(0.0) : MCW_NAN);
+}
+
+/** Inverse of mcw_square_to_uniform_cone: u = (t / t_max, phi / 2pi) in [0, 1 - ulp]^2;
+ *  seam at phi = 0; directions outside the cone clamp to u.x = 1 - ulp. */
+static inline MCW_VEC2 MCW_FN(mcw_uniform_cone_to_square)(MCW_VEC3 w, MCW_T half_angle) {
+    MCW_T t_max = MCW_FN(mcw_cone_one_minus_cos)(half_angle);
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(MCW_FN(mcw__one_minus_z)(w) / t_max),
+                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
+}

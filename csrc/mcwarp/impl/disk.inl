@@ -1,0 +1,106 @@
+/* mcwarp/impl/disk.inl -- body of mcwarp/disk.h for one precision. */
+
+/** Uniform point on the unit disk (density per unit area) by the polar map
+ *  r = sqrt(u.x), phi = 2 pi u.y.  PBRT-v4, Sec. A.5.1 (SampleUniformDiskPolar).
+ *  u in [0, 1]^2 (clamped; NaN propagates); the point lies in the closed unit disk. */
+static inline MCW_VEC2 MCW_FN(mcw_square_to_uniform_disk)(MCW_VEC2 u) {
+    MCW_T r = MCW_SQRT(MCW_FN(mcw__clamp01)(u.x));
+    MCW_T phi = MCW_TWO_PI * MCW_FN(mcw__clamp01)(u.y);
+    return MCW_FN(mcw_make_vec2)(r * MCW_COS(phi), r * MCW_SIN(phi));
+}
+
+/** Density of mcw_square_to_uniform_disk per unit area: 1/pi inside the closed unit
+ *  disk (widened by 8 ulp so rounded samples on the rim stay inside), 0 outside. */
+static inline MCW_T MCW_FN(mcw_square_to_uniform_disk_pdf)(MCW_VEC2 p) {
+    return p.x * p.x + p.y * p.y <= 1 + MCW_SUPPORT_SLACK ? MCW_INV_PI : MCW_R(0.0);
+}
+
+/** Inverse of mcw_square_to_uniform_disk: u = (r^2, phi / 2pi), in [0, 1 - ulp]^2.
+ *  The seam is phi = 0 (u.y wraps from 1 - ulp to 0); the centre maps to (0, 0). */
+static inline MCW_VEC2 MCW_FN(mcw_uniform_disk_to_square)(MCW_VEC2 p) {
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(p.x * p.x + p.y * p.y),
+                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(p.y, p.x)));
+}
+
+/* The concentric map, also returning its signed radius r (|r| = distance from the
+ * centre, exactly as computed from u: the cosine lift needs 1 - r^2 without the
+ * cancellation of 1 - x^2 - y^2). */
+static inline MCW_VEC2 MCW_FN(mcw__concentric)(MCW_VEC2 u, MCW_T *radius) {
+    MCW_T a = 2 * MCW_FN(mcw__clamp01)(u.x) - 1;
+    MCW_T b = 2 * MCW_FN(mcw__clamp01)(u.y) - 1;
+    MCW_T r, phi;
+    if (a == 0 && b == 0) { /* the centre: both ratios below would be 0/0 */
+        *radius = 0;
+        return MCW_FN(mcw_make_vec2)(0, 0);
+    }
+    if (MCW_FABS(a) > MCW_FABS(b)) {
+        r = a;
+        phi = MCW_PI_4 * (b / a);
+    } else {
+        r = b;
+        phi = MCW_PI_2 - MCW_PI_4 * (a / b);
+    }
+    *radius = MCW_FABS(r);
+    return MCW_FN(mcw_make_vec2)(r * MCW_COS(phi), r * MCW_SIN(phi));
+}
+
+/** Uniform point on the unit disk (per unit area) by the concentric map, which keeps
+ *  strata compact and adjacent squares adjacent.  P. Shirley, K. Chiu, "A Low
+ *  Distortion Map Between Disk and Square", JGT 2(3), 1997, in Shirley's later
+ *  single-branch form.  The centre u = (0.5, 0.5) is guarded (no 0/0).  u in [0, 1]^2
+ *  (clamped; NaN propagates). */
+static inline MCW_VEC2 MCW_FN(mcw_square_to_uniform_disk_concentric)(MCW_VEC2 u) {
+    MCW_T r;
+    return MCW_FN(mcw__concentric)(u, &r);
+}
+
+/** Density of mcw_square_to_uniform_disk_concentric per unit area: 1/pi inside the
+ *  closed unit disk (8 ulp slack), 0 outside. */
+static inline MCW_T MCW_FN(mcw_square_to_uniform_disk_concentric_pdf)(MCW_VEC2 p) {
+    return MCW_FN(mcw_square_to_uniform_disk_pdf)(p);
+}
+
+/** Inverse of mcw_square_to_uniform_disk_concentric, in [0, 1 - ulp]^2 (Mitsuba 3's
+ *  disk_to_square_concentric).  Continuous everywhere (no seam); points outside the
+ *  disk are clamped to the square's edge. */
+static inline MCW_VEC2 MCW_FN(mcw_uniform_disk_to_square_concentric)(MCW_VEC2 p) {
+    MCW_T r = MCW_SQRT(p.x * p.x + p.y * p.y);
+    MCW_T phi = MCW_ATAN2(p.y, p.x);
+    MCW_T a, b;
+    if (phi < -MCW_PI_4) phi += MCW_TWO_PI; /* phi in [-pi/4, 7pi/4) */
+    if (phi < MCW_PI_4) {
+        a = r;
+        b = phi * a / MCW_PI_4;
+    } else if (phi < 3 * MCW_PI_4) {
+        b = r;
+        a = -(phi - MCW_PI_2) * b / MCW_PI_4;
+    } else if (phi < 5 * MCW_PI_4) {
+        a = -r;
+        b = (phi - MCW_PI) * a / MCW_PI_4;
+    } else {
+        b = -r;
+        a = -(phi - 3 * MCW_PI_2) * b / MCW_PI_4;
+    }
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)((a + 1) * MCW_R(0.5)),
+                            MCW_FN(mcw__clamp_open)((b + 1) * MCW_R(0.5)));
+}
+
+/** Uniform point on the unit disk (per unit area) by rejection, the baseline the
+ *  warps beat: candidates uniform in [-1, 1]^2 are drawn from `rng` until one falls
+ *  inside the open disk (on average 4/pi = 1.27 candidates, 2.55 random numbers).
+ *  Candidate coordinates lie on a grid symmetric about 0 (never exactly +-1).  If
+ *  `candidates` is not NULL it receives how many candidates were drawn (>= 1).  The
+ *  density is mcw_square_to_uniform_disk_pdf.  Not invertible: it is not a warp. */
+static inline MCW_VEC2 MCW_FN(mcw_sample_uniform_disk_rejection)(mcw_pcg32 *rng,
+                                                                uint32_t *candidates) {
+    uint32_t k = 0;
+    MCW_T x, y;
+    do {
+        /* (2 floor(U 2^m) + 1) 2^-m - 1 for m = 24 / 53 bits: symmetric, exact */
+        x = 2 * MCW_FN(mcw_pcg32_next)(rng) - 1 + MCW_EPS * MCW_R(0.5);
+        y = 2 * MCW_FN(mcw_pcg32_next)(rng) - 1 + MCW_EPS * MCW_R(0.5);
+        ++k;
+    } while (!(x * x + y * y < 1));
+    if (candidates) *candidates = k;
+    return MCW_FN(mcw_make_vec2)(x, y);
+}

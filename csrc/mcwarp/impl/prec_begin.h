@@ -1,0 +1,81 @@
+/* mcwarp/impl/prec_begin.h -- the precision kit.
+ *
+ * Define MCW_PREC to 32 or 64, include this file, then a module body (*.inl),
+ * then impl/prec_end.h.  Module bodies are written once against these names:
+ *
+ *   MCW_T             the real type (float / double)
+ *   MCW_FN(name)      name_f32 / name_f64        MCW_FN_N(name)  name_f32_n / name_f64_n
+ *   MCW_R(lit)        a literal of the real type (1.5 -> 1.5f in float32)
+ *   MCW_VEC2/3, MCW_FRAME   the vector and frame types of this precision
+ *   MCW_SQRT, MCW_EXP, ...  the libm functions of this precision
+ *   MCW_EPS           machine epsilon (2^-23 / 2^-52)
+ *   MCW_ONE_MINUS_EPS the largest value below 1 (1 - 2^-24 / 1 - 2^-53)
+ *   MCW_SQRT_MIN      sqrt of the smallest normal number (2^-63 / 2^-511): the
+ *                     smallest z a rim sample is nudged to, chosen so that z, z^2 and
+ *                     z/pi stay normal numbers (a flush-to-zero FPU keeps pdf > 0)
+ *
+ * The float32 instance is compiled with -Wdouble-promotion -Werror, so a bare
+ * double literal cannot slip into float code.
+ */
+#if !defined(MCW_PREC)
+#error "define MCW_PREC to 32 or 64 before including mcwarp/impl/prec_begin.h"
+#endif
+
+#if MCW_PREC == 32
+#define MCW_T float
+#define MCW_FN(name) name##_f32
+#define MCW_FN_N(name) name##_f32_n
+#define MCW_R(x) x##f
+#define MCW_VEC2 mcw_vec2_f32
+#define MCW_VEC3 mcw_vec3_f32
+#define MCW_FRAME mcw_frame_f32
+#define MCW_SQRT sqrtf
+#define MCW_EXP expf
+#define MCW_EXPM1 expm1f
+#define MCW_LOG1P log1pf
+#define MCW_SIN sinf
+#define MCW_COS cosf
+#define MCW_ATAN2 atan2f
+#define MCW_FABS fabsf
+#define MCW_COPYSIGN copysignf
+#define MCW_EPS 0x1p-23f
+#define MCW_ONE_MINUS_EPS 0x1.fffffep-1f
+#define MCW_SQRT_MIN 0x1p-63f
+#elif MCW_PREC == 64
+#define MCW_T double
+#define MCW_FN(name) name##_f64
+#define MCW_FN_N(name) name##_f64_n
+#define MCW_R(x) x
+#define MCW_VEC2 mcw_vec2_f64
+#define MCW_VEC3 mcw_vec3_f64
+#define MCW_FRAME mcw_frame_f64
+#define MCW_SQRT sqrt
+#define MCW_EXP exp
+#define MCW_EXPM1 expm1
+#define MCW_LOG1P log1p
+#define MCW_SIN sin
+#define MCW_COS cos
+#define MCW_ATAN2 atan2
+#define MCW_FABS fabs
+#define MCW_COPYSIGN copysign
+#define MCW_EPS 0x1p-52
+#define MCW_ONE_MINUS_EPS 0x1.fffffffffffffp-1
+#define MCW_SQRT_MIN 0x1p-511
+#else
+#error "MCW_PREC must be 32 or 64"
+#endif
+
+/* A quiet NaN of the working precision (the cast keeps float code free of doubles). */
+#define MCW_NAN ((MCW_T)NAN)
+
+/* Constants, correctly rounded to the working precision by the literal macro. */
+#define MCW_PI       MCW_R(3.14159265358979323846)
+#define MCW_TWO_PI   MCW_R(6.28318530717958647692)
+#define MCW_PI_2     MCW_R(1.57079632679489661923)
+#define MCW_PI_4     MCW_R(0.785398163397448309616)
+#define MCW_INV_PI   MCW_R(0.318309886183790671538)
+#define MCW_INV_2PI  MCW_R(0.159154943091895335769)
+#define MCW_INV_4PI  MCW_R(0.0795774715459476678844)
+/* Relative slack on a pdf's support edge, so that rounding in the forward map never
+ * puts a produced sample outside the support the pdf checks (8 ulp). */
+#define MCW_SUPPORT_SLACK (MCW_R(8.0) * MCW_EPS)

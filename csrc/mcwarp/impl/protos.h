@@ -1,0 +1,34 @@
+/* mcwarp/impl/protos.h -- prototypes of the compiled library, expanded from the registry.
+ * Included by mcwarp/batch.h after mcwarp/common.h; the cffi build runs the bare
+ * preprocessor over this file (it includes no system header) to get its declarations. */
+#ifndef MCWARP_PROTOS_H
+#define MCWARP_PROTOS_H
+
+#include "mcwarp/status.h"
+#include "mcwarp/impl/pcg32_type.h"
+#include "mcwarp/registry.h"
+#include "mcwarp/impl/batch_macros.h"
+
+#define MCW_PREC 32
+#include "mcwarp/impl/prec_begin.h"
+MCW_REGISTRY(MCW__PROTOS)
+MCW__EXTRA_PROTOS
+#include "mcwarp/impl/prec_end.h"
+#define MCW_PREC 64
+#include "mcwarp/impl/prec_begin.h"
+MCW_REGISTRY(MCW__PROTOS)
+MCW__EXTRA_PROTOS
+#include "mcwarp/impl/prec_end.h"
+
+/** Seed a generator (the compiled twin of the inline mcw_pcg32_seed). */
+void mcw_pcg32_init(mcw_pcg32 *rng, uint64_t seed, uint64_t stream);
+
+/** The warps compiled into this library: mcw_registry_get(i) for i < mcw_registry_size(). */
+size_t mcw_registry_size(void);
+const mcw_registry_entry *mcw_registry_get(size_t i);
+
+/** The shape parameters (MCW_PARAMS): mcw_param_get(i) for i < mcw_param_count(). */
+size_t mcw_param_count(void);
+const mcw_param_info *mcw_param_get(size_t i);
+
+#endif /* MCWARP_PROTOS_H */

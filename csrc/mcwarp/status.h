@@ -1,0 +1,19 @@
+/* mcwarp/status.h -- status codes returned by every compiled (batch) function.
+ *
+ * Plain enum with no includes, so that it can also be read by the cffi build.
+ * A parameter error carries the parameter's id (see MCW_PARAMS in registry.h):
+ * status == MCW_ERR_PARAM - id, so one code names the offending argument.
+ */
+#ifndef MCWARP_STATUS_H
+#define MCWARP_STATUS_H
+
+enum mcw_status {
+    MCW_OK = 0,            /* success */
+    MCW_ERR_NULL = -1,     /* a required pointer was NULL while n > 0 */
+    MCW_ERR_SIZE = -2,     /* a count is too large (n * dim overflows, or > 2^32 - 1 where stated) */
+    MCW_ERR_INPUT = -3,    /* some input was non-finite (or, for forward maps, outside [0, 1]);
+                              every output was still written, the bad ones are NaN or clamped */
+    MCW_ERR_PARAM = -16    /* MCW_ERR_PARAM - id: shape parameter number id is out of range */
+};
+
+#endif /* MCWARP_STATUS_H */

@@ -1,0 +1,65 @@
+/* csrc/registry.c -- the runtime registry table and the compiled PCG32 seeding.
+ *
+ * The table lists the warps compiled into this build.  A build of selected modules
+ * defines MCW_SELECT_MODULES and MCW_HAVE_<MODULE> for each one it compiles (the
+ * Makefile does this from MODULES); without MCW_SELECT_MODULES every module is listed.
+ */
+#include "mcwarp/batch.h"
+#include "mcwarp/pcg32.h"
+
+#ifndef MCW_SELECT_MODULES
+#define MCW_HAVE_DISK 1
+#define MCW_HAVE_SPHERE 1
+#define MCW_HAVE_COSINE 1
+#define MCW_HAVE_PHONG 1
+#define MCW_HAVE_CONE 1
+#endif
+
+#define MCW__PNAME(name, size) #name " "
+#define MCW__PSIZE(name, size) #size " "
+#define MCW__PCOUNT(name, size) +1
+#define MCW__ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc) \
+    {#stem, #stem "_pdf", has_inv ? #inverse : NULL, #module, #measure, #domain, doc,        \
+     din, dout, 0 params(MCW__PCOUNT), "" params(MCW__PNAME), "" params(MCW__PSIZE)},
+
+static const mcw_registry_entry mcw__registry[] = {
+#if defined(MCW_HAVE_DISK) && MCW_HAVE_DISK
+    MCW_REGISTRY_DISK(MCW__ENTRY)
+#endif
+#if defined(MCW_HAVE_SPHERE) && MCW_HAVE_SPHERE
+    MCW_REGISTRY_SPHERE(MCW__ENTRY)
+#endif
+#if defined(MCW_HAVE_COSINE) && MCW_HAVE_COSINE
+    MCW_REGISTRY_COSINE(MCW__ENTRY)
+#endif
+#if defined(MCW_HAVE_PHONG) && MCW_HAVE_PHONG
+    MCW_REGISTRY_PHONG(MCW__ENTRY)
+#endif
+#if defined(MCW_HAVE_CONE) && MCW_HAVE_CONE
+    MCW_REGISTRY_CONE(MCW__ENTRY)
+#endif
+    {NULL, NULL, NULL, NULL, NULL, NULL, NULL, 0, 0, 0, NULL, NULL} /* sentinel */
+};
+
+size_t mcw_registry_size(void) {
+    return sizeof mcw__registry / sizeof mcw__registry[0] - 1;
+}
+
+const mcw_registry_entry *mcw_registry_get(size_t i) {
+    return i < mcw_registry_size() ? &mcw__registry[i] : NULL;
+}
+
+#define MCW__PINFO(id, name, size, range) {id, #name, size, range},
+static const mcw_param_info mcw__params[] = {MCW_PARAMS(MCW__PINFO)};
+
+size_t mcw_param_count(void) {
+    return sizeof mcw__params / sizeof mcw__params[0];
+}
+
+const mcw_param_info *mcw_param_get(size_t i) {
+    return i < mcw_param_count() ? &mcw__params[i] : NULL;
+}
+
+void mcw_pcg32_init(mcw_pcg32 *rng, uint64_t seed, uint64_t stream) {
+    if (rng) mcw_pcg32_seed(rng, seed, stream);
+}
