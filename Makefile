@@ -1,0 +1,77 @@
+# mcwarp: `make test` and `make report` bootstrap everything they need (.venv, the
+# pip packages of requirements.txt, the compiled extension); no manual step.
+
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+BUILD  := build
+
+# Pinned floating-point behaviour, the same as python/mcwarp/_build.py: no -ffast-math,
+# no FMA contraction (results do not depend on the compiler's fusing choices).
+CFLAGS_FP := -O2 -ffp-contract=off -fno-math-errno
+# Every C file and header must pass these; -Wdouble-promotion keeps doubles out of
+# the float32 instances.
+CWARN := -std=c99 -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror
+
+# The modules a C build compiles (`make lib MODULES="disk cosine"`); headers are
+# header-only and need no module at all.
+ALL_MODULES := disk sphere cosine phong cone pointsets
+MODULES ?= $(ALL_MODULES)
+HEADERS := $(wildcard csrc/mcwarp/*.h csrc/mcwarp/impl/*.h csrc/mcwarp/impl/*.inl)
+SOURCES := $(ALL_MODULES:%=csrc/%.c) csrc/registry.c
+upper = $(shell echo $(1) | tr a-z A-Z)
+SELECT := -DMCW_SELECT_MODULES $(foreach m,$(MODULES),-DMCW_HAVE_$(call upper,$(m))=1)
+
+.PHONY: all test test-c test-headers test-select test-py report bench lib clean
+
+all: $(VENV)/.built
+
+$(VENV)/.deps: requirements.txt
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q -r requirements.txt
+	touch $@
+
+$(VENV)/.built: $(VENV)/.deps $(HEADERS) $(SOURCES) python/mcwarp/_build.py setup.py pyproject.toml
+	$(PY) -m pip install -q --no-build-isolation --no-deps -e .
+	touch $@
+
+test: test-c test-py
+
+test-py: $(VENV)/.built
+	$(PY) -m pytest -q tests
+
+test-c: $(BUILD)/test_core test-headers test-select
+	./$(BUILD)/test_core
+
+$(BUILD)/test_core: tests/c/test_core.c $(SOURCES) $(HEADERS)
+	@mkdir -p $(BUILD)
+	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc tests/c/test_core.c $(SOURCES) -lm -o $@
+
+# Each public header compiles alone, in a translation unit of its own.
+test-headers:
+	@for h in csrc/mcwarp/*.h; do \
+	  printf '#include "mcwarp/%s"\n' $$(basename $$h) | \
+	    $(CC) $(CWARN) -Icsrc -x c -fsyntax-only - || { echo "header $$h does not compile alone"; exit 1; }; \
+	done; echo "headers: every public header compiles alone"
+
+# A build of selected modules contains those and nothing else.
+test-select:
+	@$(MAKE) --no-print-directory lib MODULES=cosine BUILD=$(BUILD)/select >/dev/null
+	@$(CC) $(CWARN) -Icsrc tests/c/test_select.c $(BUILD)/select/libmcwarp.a -lm -o $(BUILD)/select/test_select
+	./$(BUILD)/select/test_select cosine
+
+# The static library of the selected modules.
+lib: $(BUILD)/libmcwarp.a
+$(BUILD)/libmcwarp.a: $(HEADERS) $(MODULES:%=csrc/%.c) csrc/registry.c
+	@mkdir -p $(BUILD)/obj
+	@rm -f $@
+	for m in $(MODULES) registry; do \
+	  $(CC) $(CWARN) $(CFLAGS_FP) $(SELECT) -Icsrc -c csrc/$$m.c -o $(BUILD)/obj/$$m.o || exit 1; \
+	done
+	ar rcs $@ $(MODULES:%=$(BUILD)/obj/%.o) $(BUILD)/obj/registry.o
+
+report: $(VENV)/.built
+	$(PY) -m mcwarp.report
+
+clean:
+	rm -rf $(BUILD) python/mcwarp/_mcwarp*.so python/mcwarp/_mcwarp.c *.egg-info python/*.egg-info

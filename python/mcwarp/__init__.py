@@ -1,0 +1,37 @@
+"""mcwarp: Monte Carlo sampling warps with their pdfs and inverses.
+
+Every warp maps uniform samples u in [0, 1)^d to points on a disk, sphere,
+hemisphere, lobe or cone; its density ``<stem>_pdf`` (in a stated measure) and its
+inverse are separate functions, because multiple importance sampling evaluates one
+strategy's pdf at another's samples.  The functions take and return numpy arrays
+(float32 stays float32, float64 stays float64) and run the compiled C99 kernels of
+``csrc/`` (``mcwarp/<module>.h`` for C users).
+
+>>> import numpy as np, mcwarp
+>>> u = np.random.default_rng(0).random((4, 2))
+>>> w = mcwarp.square_to_cosine_hemisphere(u)
+>>> bool(np.allclose(mcwarp.cosine_hemisphere_to_square(w), u))
+True
+
+``mcwarp.registry()`` lists the warps; ``mcwarp.validate`` tests samplers
+(chi-square, pdf integrals, round trips) and ``mcwarp.report`` measures error
+against run time.
+"""
+from ._core import PARAMS, REGISTRY, Param, Warp, exported_functions
+from .pointsets import jittered_2d, latin_hypercube, sample_uniform_disk_rejection, stratified_1d
+
+__version__ = "0.1.0"
+
+globals().update(exported_functions())
+
+
+def registry():
+    """The warps compiled into this build, as a tuple of :class:`Warp` records."""
+    return REGISTRY
+
+
+__all__ = sorted(
+    list(exported_functions())
+    + ["jittered_2d", "latin_hypercube", "sample_uniform_disk_rejection", "stratified_1d",
+       "registry", "Warp", "Param", "PARAMS", "__version__"]
+)

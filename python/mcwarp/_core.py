@@ -1,0 +1,355 @@
+"""The wrapper factory: one numpy function per batch entry of the C registry.
+
+Nothing here lists warps.  The compiled library describes itself
+(``mcw_registry_get``), and :func:`_make_warp` turns each entry into three Python
+functions (forward map, pdf, inverse) with generated docstrings.  All array work
+happens in the C batch kernels; this layer only checks arguments, allocates the
+output and maps status codes to exceptions.
+"""
+from __future__ import annotations
+
+import dataclasses
+import numbers
+import operator
+
+import numpy as np
+
+from ._mcwarp import ffi, lib
+
+_TAGS = {np.dtype(np.float32): ("f32", "float"), np.dtype(np.float64): ("f64", "double")}
+_MEASURES = {"area": "per unit area", "solid_angle": "per unit solid angle"}
+_DOMAINS = {
+    "disk": "the unit disk",
+    "sphere": "the unit sphere",
+    "hemisphere": "the upper unit hemisphere z > 0",
+    "square": "the unit square",
+    "interval": "the unit interval",
+}
+
+
+def _string(p):
+    return ffi.string(p).decode() if p != ffi.NULL else None
+
+
+@dataclasses.dataclass(frozen=True)
+class Param:
+    """A shape parameter as the C registry describes it (``MCW_PARAMS``)."""
+
+    id: int
+    name: str
+    size: int
+    range: str
+
+
+def _read_params():
+    out = {}
+    for i in range(lib.mcw_param_count()):
+        p = lib.mcw_param_get(i)
+        out[_string(p.name)] = Param(p.id, _string(p.name), p.size, _string(p.range))
+    return out
+
+
+PARAMS = _read_params()
+
+
+@dataclasses.dataclass(frozen=True)
+class Warp:
+    """One registry entry: the warp's names, dimensions, parameters and functions.
+
+    ``forward``, ``pdf`` and ``inverse`` are the numpy functions exported as
+    ``mcwarp.<stem>``, ``mcwarp.<stem>_pdf`` and ``mcwarp.<inverse_name>``.
+    """
+
+    stem: str
+    pdf_name: str
+    inverse_name: str | None
+    module: str
+    measure: str
+    domain: str
+    doc: str
+    dim_in: int
+    dim_out: int
+    params: tuple
+    forward: object = None
+    pdf: object = None
+    inverse: object = None
+
+    @property
+    def has_inverse(self):
+        return self.inverse_name is not None
+
+
+def as_real_array(x, name, fname, dtype=None):
+    """``x`` as a C-contiguous float32/float64 array (float32 stays float32).
+
+    Integers and bools become float64 and float16 becomes float32; anything else
+    (complex, object, strings, long double) is refused with a TypeError naming the
+    argument, rather than converted with a silent loss.
+    """
+    if dtype is not None:
+        dt = np.dtype(dtype)
+        if dt not in _TAGS:
+            raise TypeError(f"{fname}: dtype must be float32 or float64, got {dt}")
+    arr = np.asarray(x)
+    if dtype is None:
+        kind = arr.dtype.kind
+        if arr.dtype in _TAGS:
+            dt = arr.dtype
+        elif kind in "biu":
+            dt = np.dtype(np.float64)
+        elif arr.dtype == np.float16:
+            dt = np.dtype(np.float32)
+        else:
+            raise TypeError(
+                f"{fname}: {name} must be a float32 or float64 array (or integers), "
+                f"got dtype {arr.dtype}"
+            )
+    elif arr.dtype.kind not in "biuf":
+        raise TypeError(f"{fname}: {name} must be real numbers, got dtype {arr.dtype}")
+    return np.ascontiguousarray(arr, dtype=dt)
+
+
+def check_out(out, shape, dtype, fname):
+    """Validate a caller-supplied ``out=`` array, or allocate one."""
+    if out is None:
+        return np.empty(shape, dtype=dtype)
+    if not isinstance(out, np.ndarray):
+        raise TypeError(f"{fname}: out must be a numpy array, got {type(out).__name__}")
+    if out.dtype != dtype:
+        raise TypeError(f"{fname}: out must have dtype {dtype}, got {out.dtype}")
+    if out.shape != tuple(shape):
+        raise ValueError(f"{fname}: out must have shape {tuple(shape)}, got {out.shape}")
+    if not (out.flags.c_contiguous and out.flags.writeable):
+        raise ValueError(f"{fname}: out must be C-contiguous and writeable")
+    return out
+
+
+def _param_value(param, value, fname, dtype, ctype):
+    """A C argument for one shape parameter, plus the object that keeps it alive."""
+    if param.size == 1:
+        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+            if not (isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf"):
+                raise TypeError(
+                    f"{fname}: {param.name} must be a real number ({param.range}), "
+                    f"got {type(value).__name__}"
+                )
+        return float(value), None
+    arr = np.asarray(value)
+    if arr.dtype.kind not in "iuf":
+        raise TypeError(f"{fname}: {param.name} must be {param.size} real numbers, got dtype {arr.dtype}")
+    if arr.shape != (param.size,):
+        raise ValueError(f"{fname}: {param.name} must have shape ({param.size},), got {arr.shape}")
+    arr = np.ascontiguousarray(arr, dtype=dtype)
+    return ffi.cast(ctype + " *", ffi.from_buffer(arr)), arr
+
+
+def raise_status(status, fname, params=(), values=(), bad_input=None):
+    """Map an mcw_status to the Python exception a user should see."""
+    if status == lib.MCW_OK:
+        return
+    if status <= lib.MCW_ERR_PARAM:
+        pid = lib.MCW_ERR_PARAM - status
+        for p, v in zip(params, values):
+            if p.id == pid:
+                raise ValueError(f"{fname}: {p.name} must be {p.range}, got {v!r}")
+        raise ValueError(f"{fname}: parameter #{pid} out of range")
+    if status == lib.MCW_ERR_INPUT and bad_input is not None:
+        raise ValueError(f"{fname}: {bad_input()}")
+    if status == lib.MCW_ERR_SIZE:
+        raise ValueError(f"{fname}: array too large")
+    raise RuntimeError(f"{fname}: C kernel returned status {status}")
+
+
+def _bad_u(u):
+    bad = ~((u >= 0) & (u <= 1))
+    n = int(np.count_nonzero(bad))
+    return f"u must lie in [0, 1] (and not be NaN); {n} of {u.size} values do not"
+
+
+def _bad_x(name):
+    def message(x):
+        n = int(np.count_nonzero(~np.isfinite(x)))
+        return f"{name} must be finite; {n} of {x.size} values are not"
+
+    return message
+
+
+def _make_function(warp, kind):
+    """The numpy function for one of a warp's three batch entries."""
+    if kind == "forward":
+        cname, pyname, dim_a, dim_b = warp.stem, warp.stem, warp.dim_in, warp.dim_out
+        argname, bad = "u", _bad_u
+    elif kind == "pdf":
+        cname, pyname, dim_a, dim_b = warp.pdf_name, warp.pdf_name, warp.dim_out, 1
+        argname, bad = ("p" if warp.measure == "area" else "w"), None
+    else:
+        cname, pyname, dim_a, dim_b = warp.inverse_name, warp.inverse_name, warp.dim_out, warp.dim_in
+        argname, bad = ("p" if warp.measure == "area" else "w"), None
+    if bad is None:
+        bad = _bad_x(argname)
+    kernels = {dt: getattr(lib, f"mcw_{cname}_{tag}_n") for dt, (tag, _) in _TAGS.items()}
+    ctypes = {dt: ctype for dt, (_, ctype) in _TAGS.items()}
+    params = warp.params
+    nparams = len(params)
+
+    def function(x, *args, out=None, dtype=None):
+        if len(args) != nparams:
+            names = ", ".join(p.name for p in params) or "no parameters"
+            raise TypeError(f"{pyname}() takes {argname} and {names}; got {len(args)} parameter(s)")
+        a = as_real_array(x, argname, pyname, dtype)
+        if a.ndim == 0 or a.shape[-1] != dim_a:
+            raise ValueError(f"{pyname}: {argname} must have shape (..., {dim_a}), got {a.shape}")
+        lead = a.shape[:-1]
+        shape = lead if dim_b == 1 else lead + (dim_b,)
+        res = check_out(out, shape, a.dtype, pyname)
+        ctype = ctypes[a.dtype]
+        cargs, keep = [], []
+        for p, v in zip(params, args):
+            c, k = _param_value(p, v, pyname, a.dtype, ctype)
+            cargs.append(c)
+            keep.append(k)
+        n = a.size // dim_a
+        status = kernels[a.dtype](
+            n,
+            ffi.cast(ctype + " *", ffi.from_buffer(a)),
+            *cargs,
+            ffi.cast(ctype + " *", ffi.from_buffer(res, require_writable=True)),
+        )
+        raise_status(status, pyname, params, args, lambda: bad(a))
+        return res
+
+    function.__name__ = function.__qualname__ = pyname
+    function.__module__ = "mcwarp"
+    function.__doc__ = _docstring(warp, kind, pyname, argname, dim_a, dim_b)
+    function.warp = warp
+    function.c_names = tuple(f"mcw_{cname}_{tag}{suf}" for tag in ("f32", "f64") for suf in ("", "_n"))
+    return function
+
+
+def _signature(name, argname, params):
+    extra = "".join(f", {p.name}" for p in params)
+    return f"{name}({argname}{extra}, *, out=None, dtype=None)"
+
+
+def _docstring(warp, kind, pyname, argname, dim_a, dim_b):
+    measure = _MEASURES[warp.measure]
+    where = _DOMAINS[warp.domain]
+    sibs = [warp.stem, warp.pdf_name] + ([warp.inverse_name] if warp.has_inverse else [])
+    sibs = ", ".join(f"mcwarp.{s}" for s in sibs if s != pyname)
+    if kind == "forward":
+        head = f"{warp.doc[0].upper()}{warp.doc[1:]}; density {measure}."
+        body = (
+            f"Maps uniform samples u of shape (..., {dim_a}) in [0, 1] to points of shape "
+            f"(..., {dim_b}) on {where}.  The density of the result is "
+            f"``{warp.pdf_name}`` ({measure})."
+        )
+        ret = f"ndarray, shape (..., {dim_b}), the dtype of u"
+        raises = "ValueError if u is outside [0, 1] or NaN, or a parameter is out of range."
+    elif kind == "pdf":
+        head = f"Density {measure} of ``{warp.stem}``: {warp.doc}."
+        body = (
+            f"Evaluates the density at points of shape (..., {dim_a}) (any points: it is 0 "
+            f"outside the support, {where}).  Separate from the forward map so that "
+            f"multiple importance sampling can evaluate it at other strategies' samples."
+        )
+        ret = "ndarray, shape (...), the dtype of the input"
+        raises = "ValueError if a point is not finite or a parameter is out of range."
+    else:
+        head = f"Inverse of ``{warp.stem}``: points back to the unit square."
+        body = (
+            f"Maps points of shape (..., {dim_a}) on {where} to u of shape (..., {dim_b}) "
+            f"in [0, 1 - ulp] (never 1.0), so that ``{pyname}({warp.stem}(u)) == u`` up to "
+            f"rounding, away from seams."
+        )
+        ret = f"ndarray, shape (..., {dim_b}), the dtype of the input"
+        raises = "ValueError if a point is not finite or a parameter is out of range."
+    lines = [
+        _signature(pyname, argname, warp.params),
+        "",
+        head,
+        "",
+        body,
+        "",
+        "Parameters",
+        "----------",
+        f"{argname} : array_like, shape (..., {dim_a})",
+        "    float32 stays float32, float64 stays float64; integers become float64.",
+    ]
+    for p in warp.params:
+        kind_s = "float" if p.size == 1 else f"array_like, shape ({p.size},)"
+        lines += [f"{p.name} : {kind_s}", f"    {p.range[0].upper()}{p.range[1:]}."]
+    lines += [
+        "out : ndarray, optional",
+        "    Output array of the right shape and dtype, C-contiguous; returned.",
+        "dtype : {float32, float64}, optional",
+        "    Compute in this precision instead of the input's.",
+        "",
+        "Returns",
+        "-------",
+        ret,
+        "",
+        "Raises",
+        "------",
+        raises,
+        "",
+        "See Also",
+        "--------",
+        sibs,
+        "",
+        "Notes",
+        "-----",
+        f"C: ``mcw_{pyname}_f32`` / ``_f64`` (scalar, static inline, ``mcwarp/{warp.module}.h``) "
+        f"and ``mcw_{pyname}_f32_n`` / ``_f64_n`` (batch, ``mcwarp/batch.h``).",
+    ]
+    return "\n".join(lines)
+
+
+def _make_warp(entry):
+    names = (_string(entry.param_names) or "").split()
+    sizes = [int(s) for s in (_string(entry.param_sizes) or "").split()]
+    params = tuple(PARAMS[n] for n in names)
+    assert [p.size for p in params] == sizes, "registry parameter sizes disagree"
+    warp = Warp(
+        stem=_string(entry.stem),
+        pdf_name=_string(entry.pdf),
+        inverse_name=_string(entry.inverse),
+        module=_string(entry.module),
+        measure=_string(entry.measure),
+        domain=_string(entry.domain),
+        doc=_string(entry.doc),
+        dim_in=entry.dim_in,
+        dim_out=entry.dim_out,
+        params=params,
+    )
+    fns = {"forward": _make_function(warp, "forward"), "pdf": _make_function(warp, "pdf")}
+    if warp.has_inverse:
+        fns["inverse"] = _make_function(warp, "inverse")
+    warp = dataclasses.replace(warp, **fns)
+    for f in fns.values():
+        f.warp = warp
+    return warp
+
+
+REGISTRY = tuple(_make_warp(lib.mcw_registry_get(i)) for i in range(lib.mcw_registry_size()))
+
+
+def exported_functions():
+    """{python name: function} for every registry entry."""
+    out = {}
+    for w in REGISTRY:
+        out[w.stem] = w.forward
+        out[w.pdf_name] = w.pdf
+        if w.has_inverse:
+            out[w.inverse_name] = w.inverse
+    return out
+
+
+def index(value, name, fname, minimum=0):
+    """``value`` as a Python int >= minimum, or a clear TypeError / ValueError."""
+    try:
+        i = operator.index(value)
+    except TypeError:
+        raise TypeError(f"{fname}: {name} must be an integer, got {type(value).__name__}") from None
+    if i < minimum:
+        raise ValueError(f"{fname}: {name} must be >= {minimum}, got {i}")
+    return i

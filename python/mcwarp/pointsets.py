@@ -1,0 +1,109 @@
+"""Stratified point sets and the rejection disk sampler, over the C generators.
+
+They follow ``scipy.stats.qmc`` habits: ``rng`` is a ``numpy.random.Generator``, a
+seed, or None (fresh entropy), passed through ``numpy.random.default_rng``; results
+are ``(n, d)`` arrays in [0, 1).  The jitter itself is drawn in C from a PCG32 stream
+seeded by two 63-bit integers taken from ``rng``, so the same ``rng`` state gives the
+same points in every precision (float32 and float64 sets agree to rounding).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ._core import _TAGS, index
+from ._mcwarp import ffi, lib
+
+
+def _dtype(dtype, fname):
+    dt = np.dtype(dtype)
+    if dt not in _TAGS:
+        raise TypeError(f"{fname}: dtype must be float32 or float64, got {dt}")
+    return dt, _TAGS[dt][0], _TAGS[dt][1]
+
+
+def pcg32_from_rng(rng):
+    """A C ``mcw_pcg32`` state seeded from ``rng`` (Generator, seed or None)."""
+    gen = np.random.default_rng(rng)
+    seed, stream = (int(v) for v in gen.integers(0, 2**63, size=2, dtype=np.uint64))
+    state = ffi.new("mcw_pcg32 *")
+    lib.mcw_pcg32_init(state, seed, stream)
+    return state
+
+
+def _call(fname, c, ctype, out, *args):
+    status = c(*args, ffi.cast(ctype + " *", ffi.from_buffer(out, require_writable=True)))
+    if status != lib.MCW_OK:
+        raise ValueError(f"{fname}: C generator returned status {status}")
+    return out
+
+
+def stratified_1d(n, *, jitter=True, rng=None, dtype=np.float64):
+    """Stratified samples of [0, 1): one point in each of ``n`` equal strata.
+
+    Point i is ``(i + xi_i) / n`` with ``xi_i`` uniform in [0, 1) (``jitter=True``) or
+    0.5 (the stratum centres).  Returns an ``(n, 1)`` array in [0, 1 - ulp], in stratum
+    order.  C: ``mcw_stratified_1d_f32`` / ``_f64`` (per point, ``mcwarp/pointsets.h``)
+    and ``mcw_stratified_1d_f32_n`` / ``_f64_n``.
+    """
+    n = index(n, "n", "stratified_1d")
+    dt, tag, ctype = _dtype(dtype, "stratified_1d")
+    out = np.empty((n, 1), dtype=dt)
+    return _call("stratified_1d", getattr(lib, f"mcw_stratified_1d_{tag}_n"), ctype, out,
+                 n, pcg32_from_rng(rng), int(bool(jitter)))
+
+
+def jittered_2d(nx, ny, *, jitter=True, rng=None, dtype=np.float64):
+    """Jittered grid on [0, 1)^2: one point in each cell of an ``nx`` x ``ny`` grid.
+
+    Row-major: point i is in cell column ``i % nx``, row ``i // nx``.  With
+    ``jitter=False`` the points are the cell centres.  Returns ``(nx * ny, 2)``.
+    C: ``mcw_jittered_2d_f32`` / ``_f64`` and ``mcw_jittered_2d_f32_n`` / ``_f64_n``.
+    Feed it to a warp: ``mcwarp.square_to_cosine_hemisphere(mcwarp.jittered_2d(16, 16))``.
+    """
+    nx = index(nx, "nx", "jittered_2d")
+    ny = index(ny, "ny", "jittered_2d")
+    dt, tag, ctype = _dtype(dtype, "jittered_2d")
+    out = np.empty((nx * ny, 2), dtype=dt)
+    return _call("jittered_2d", getattr(lib, f"mcw_jittered_2d_{tag}_n"), ctype, out,
+                 nx, ny, pcg32_from_rng(rng), int(bool(jitter)))
+
+
+def latin_hypercube(n, d, *, jitter=True, rng=None, dtype=np.float64):
+    """Latin hypercube sample of ``n`` points in [0, 1)^d (McKay, Beckman & Conover 1979).
+
+    Each coordinate, projected on its axis, has exactly one point in each of ``n`` equal
+    strata; the strata are matched across dimensions by independent random
+    permutations.  ``jitter=False`` puts points at stratum centres (scipy's
+    ``LatinHypercube(scramble=False)``).  Returns ``(n, d)``.  ``n`` < 2^32.
+    C: ``mcw_latin_hypercube_f32_n`` / ``_f64_n``.
+    """
+    n = index(n, "n", "latin_hypercube")
+    d = index(d, "d", "latin_hypercube", minimum=1)
+    if n >= 2**32:
+        raise ValueError(f"latin_hypercube: n must be < 2**32, got {n}")
+    dt, tag, ctype = _dtype(dtype, "latin_hypercube")
+    out = np.empty((n, d), dtype=dt)
+    return _call("latin_hypercube", getattr(lib, f"mcw_latin_hypercube_{tag}_n"), ctype, out,
+                 n, d, pcg32_from_rng(rng), int(bool(jitter)))
+
+
+def sample_uniform_disk_rejection(n, *, rng=None, dtype=np.float64):
+    """Uniform points on the unit disk by rejection from [-1, 1]^2 (the lecture's first method).
+
+    The baseline the warps beat: it needs on average 4/pi = 1.27 candidates (2.55 random
+    numbers) per point, a variable count, so it cannot be stratified or inverted.  The
+    density is ``square_to_uniform_disk_pdf`` (1/pi per unit area).  Returns
+    ``(points, candidates)``: an ``(n, 2)`` array and the total number of candidates
+    drawn.  C: ``mcw_sample_uniform_disk_rejection_f32`` / ``_f64`` (``mcwarp/disk.h``)
+    and ``_f32_n`` / ``_f64_n``.
+    """
+    n = index(n, "n", "sample_uniform_disk_rejection")
+    dt, tag, ctype = _dtype(dtype, "sample_uniform_disk_rejection")
+    out = np.empty((n, 2), dtype=dt)
+    count = ffi.new("uint64_t *")
+    c = getattr(lib, f"mcw_sample_uniform_disk_rejection_{tag}_n")
+    status = c(n, pcg32_from_rng(rng),
+               ffi.cast(ctype + " *", ffi.from_buffer(out, require_writable=True)), count)
+    if status != lib.MCW_OK:
+        raise ValueError(f"sample_uniform_disk_rejection: C generator returned status {status}")
+    return out, int(count[0])

@@ -1,0 +1,349 @@
+/* tests/c/test_core.c -- C tests driven by the registry (mcwarp/registry.h).
+ *
+ * For every registry warp and both precisions: the scalar inline function equals the
+ * compiled batch kernel bit for bit; forward maps give finite points with a finite,
+ * positive pdf, including on the edge set u in {0, 2^-24, 0.5, 1 - 2^-24, 1}^2;
+ * float32 agrees with float64; the inverse undoes the forward map; the batch status
+ * codes report bad parameters, bad input and NULL pointers.  Then PCG32 against the
+ * reference stream, the point sets' stratification, and the rejection sampler.
+ * Prints one line per failure and a closing "N passed, N failed" line.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "mcwarp/batch.h"
+#include "mcwarp/cone.h"
+#include "mcwarp/cosine.h"
+#include "mcwarp/disk.h"
+#include "mcwarp/frame.h"
+#include "mcwarp/pcg32.h"
+#include "mcwarp/phong.h"
+#include "mcwarp/pointsets.h"
+#include "mcwarp/sphere.h"
+
+static int passed, failed;
+
+static void check(int ok, const char *what, const char *name) {
+    if (ok) {
+        ++passed;
+    } else {
+        ++failed;
+        printf("FAIL %s: %s\n", name, what);
+    }
+}
+
+#define NRAND 4096
+#define NEDGE 25
+#define NPTS (NRAND + NEDGE)
+
+/* The same u for both precisions: PCG32 floats on the 2^-24 grid (exact in both),
+ * followed by the edge set. */
+static double u_all[NPTS][2];
+
+static void make_inputs(void) {
+    static const double edge[5] = {0.0, 0x1p-24, 0.5, 1.0 - 0x1p-24, 1.0};
+    mcw_pcg32 rng;
+    int i;
+    mcw_pcg32_seed(&rng, 20261213u, 7u);
+    for (i = 0; i < NRAND; ++i) {
+        u_all[i][0] = mcw_pcg32_next_f32(&rng);
+        u_all[i][1] = mcw_pcg32_next_f32(&rng);
+    }
+    for (i = 0; i < NEDGE; ++i) {
+        u_all[NRAND + i][0] = edge[i / 5];
+        u_all[NRAND + i][1] = edge[i % 5];
+    }
+}
+
+/* Results of one precision, widened to double for the cross-precision comparison. */
+typedef struct {
+    double fwd[NPTS][3];
+    double pdf[NPTS];
+    double inv[NPTS][2];
+} results;
+
+static results res32, res64;
+
+/* Test parameter values, and out-of-range ones for the status-code checks. */
+static const double test_axis_d[3] = {0.36, 0.48, 0.8};
+static const double bad_axis_d[3] = {0.0, 0.0, 0.0};
+#define TEST_exponent 20.0
+#define TEST_half_angle 0.3
+#define BAD_exponent (-1.0)
+#define BAD_half_angle 0.0
+
+#define MCW__CATT(a, b) MCW__CAT_(a, b)
+
+/* One precision: per-entry test functions generated from the registry. */
+#define TEST_BODY                                                                            \
+    static const MCW_T *MCW_FN(test_axis_ptr)(void) {                                        \
+        static MCW_T a[3];                                                                   \
+        int k;                                                                               \
+        for (k = 0; k < 3; ++k) a[k] = (MCW_T)test_axis_d[k];                                \
+        return a;                                                                            \
+    }                                                                                        \
+    static const MCW_T *MCW_FN(bad_axis_ptr)(void) {                                         \
+        static MCW_T a[3];                                                                   \
+        int k;                                                                               \
+        for (k = 0; k < 3; ++k) a[k] = (MCW_T)bad_axis_d[k];                                 \
+        return a;                                                                            \
+    }                                                                                        \
+    static MCW_VEC3 MCW_FN(test_axis_vec)(void) {                                            \
+        const MCW_T *a = MCW_FN(test_axis_ptr)();                                            \
+        return MCW_FN(mcw_make_vec3)(a[0], a[1], a[2]);                                      \
+    }
+
+/* Scalar-call and batch-call parameter lists. */
+#define SARG(name, size) , MCW__CATT(SARG_, size)(name)
+#define SARG_1(name) (MCW_T)TEST_##name
+#define SARG_3(name) MCW_FN(test_##name##_vec)()
+#define BARG(name, size) , MCW__CATT(BARG_, size)(name)
+#define BARG_1(name) (MCW_T)TEST_##name
+#define BARG_3(name) MCW_FN(test_##name##_ptr)()
+
+/* Store helpers to widen results. */
+#define WIDEN_2(dst, v) ((dst)[0] = (v).x, (dst)[1] = (v).y, (dst)[2] = 0)
+#define WIDEN_3(dst, v) ((dst)[0] = (v).x, (dst)[1] = (v).y, (dst)[2] = (v).z)
+
+#define TEST_ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc)  \
+    static void MCW_FN(test_##stem)(results *r) {                                            \
+        static MCW_T u[NPTS * 2], x[NPTS * dout], p[NPTS], v[NPTS * 2];                      \
+        int i, same = 1, finite = 1, positive = 1, same_pdf = 1, same_inv = 1, st;           \
+        const char *name = #stem " (" MCW__CATT(PREC_NAME_, MCW_PREC) ")";                   \
+        for (i = 0; i < NPTS; ++i) {                                                         \
+            u[2 * i] = (MCW_T)u_all[i][0];                                                   \
+            u[2 * i + 1] = (MCW_T)u_all[i][1];                                               \
+        }                                                                                    \
+        st = MCW_FN_N(mcw_##stem)(NPTS, u params(BARG), x);                                  \
+        check(st == MCW_OK, "forward batch status", name);                                   \
+        st = MCW_FN_N(mcw_##stem##_pdf)(NPTS, x params(BARG), p);                            \
+        check(st == MCW_OK, "pdf batch status", name);                                       \
+        st = MCW_FN_N(mcw_##inverse)(NPTS, x params(BARG), v);                               \
+        check(st == MCW_OK, "inverse batch status", name);                                   \
+        for (i = 0; i < NPTS; ++i) {                                                         \
+            MCW__CATT(MCW__VEC_, dout) y = MCW_FN(mcw_##stem)(MCW_FN(mcw__load2)(u + 2 * i) params(SARG)); \
+            MCW__CATT(MCW__VEC_, dout) yb = MCW__CATT(MCW__LOAD_, dout)(x + dout * i);       \
+            MCW_T q = MCW_FN(mcw_##stem##_pdf)(y params(SARG));                              \
+            MCW_VEC2 back = MCW_FN(mcw_##inverse)(y params(SARG));                           \
+            same &= memcmp(&y, &yb, sizeof y) == 0;                                          \
+            same_pdf &= memcmp(&q, &p[i], sizeof q) == 0;                                    \
+            same_inv &= back.x == v[2 * i] && back.y == v[2 * i + 1];                        \
+            finite &= MCW__CATT(MCW__BADX_, dout)(y) == 0 && isfinite(q);                    \
+            positive &= q > 0;                                                               \
+            MCW__CATT(WIDEN_, dout)(r->fwd[i], y);                                           \
+            r->pdf[i] = q;                                                                   \
+            r->inv[i][0] = back.x;                                                           \
+            r->inv[i][1] = back.y;                                                           \
+            finite &= back.x >= 0 && back.x < 1 && back.y >= 0 && back.y < 1;                \
+        }                                                                                    \
+        check(same, "scalar forward == batch forward (bitwise)", name);                      \
+        check(same_pdf, "scalar pdf == batch pdf (bitwise)", name);                          \
+        check(same_inv, "scalar inverse == batch inverse", name);                            \
+        check(finite, "finite outputs, inverse in [0, 1)", name);                            \
+        check(positive, "pdf > 0 at every produced sample", name);                           \
+        /* status codes */                                                                   \
+        u[0] = (MCW_T)1.5;                                                                   \
+        check(MCW_FN_N(mcw_##stem)(1, u params(BARG), x) == MCW_ERR_INPUT, "u > 1 flagged", name); \
+        u[0] = MCW_NAN;                                                                      \
+        check(MCW_FN_N(mcw_##stem)(1, u params(BARG), x) == MCW_ERR_INPUT, "NaN u flagged", name); \
+        x[0] = MCW_NAN;                                                                      \
+        check(MCW_FN_N(mcw_##stem##_pdf)(1, x params(BARG), p) == MCW_ERR_INPUT, "NaN pdf input flagged", name); \
+        check(MCW_FN_N(mcw_##inverse)(1, x params(BARG), v) == MCW_ERR_INPUT, "NaN inverse input flagged", name); \
+        check(MCW_FN_N(mcw_##stem)(1, NULL params(BARG), x) == MCW_ERR_NULL, "NULL input", name); \
+        check(MCW_FN_N(mcw_##stem)(0, NULL params(BARG), NULL) == MCW_OK, "n = 0 with NULL is fine", name); \
+        {   /* each parameter alone out of range gives MCW_ERR_PARAM - its id */             \
+            int ids[] = {params(PARAM_ID) - 1}, k;                                           \
+            for (k = 0; ids[k] >= 0; ++k) {                                                  \
+                int which = ids[k];                                                          \
+                u[0] = u[1] = MCW_R(0.5);                                                    \
+                check(MCW_FN_N(mcw_##stem)(1, u params(BADARG), x) == MCW_ERR_PARAM - which,  \
+                      "bad parameter rejected with its status code", name);                  \
+                check(MCW_FN_N(mcw_##stem##_pdf)(1, x params(BADARG), p) == MCW_ERR_PARAM - which, \
+                      "bad parameter rejected by the pdf", name);                            \
+            }                                                                                \
+        }                                                                                    \
+    }
+
+
+/* Argument lists with the parameter of id `which` out of range. */
+#define PARAM_ID(name, size) MCW__PID_##name,
+#define BADARG(name, size) , MCW__CATT(BADARG_, size)(name)
+#define BADARG_1(name) (which == MCW__PID_##name ? (MCW_T)BAD_##name : (MCW_T)TEST_##name)
+#define BADARG_3(name) \
+    (which == MCW__PID_##name ? MCW_FN(bad_##name##_ptr)() : MCW_FN(test_##name##_ptr)())
+
+#define PREC_NAME_32 "f32"
+#define PREC_NAME_64 "f64"
+
+#define MCW_PREC 32
+#include "mcwarp/impl/prec_begin.h"
+TEST_BODY
+MCW_REGISTRY(TEST_ENTRY)
+#include "mcwarp/impl/prec_end.h"
+#define MCW_PREC 64
+#include "mcwarp/impl/prec_begin.h"
+TEST_BODY
+MCW_REGISTRY(TEST_ENTRY)
+#include "mcwarp/impl/prec_end.h"
+
+static double wrap_dist(double a, double b) {
+    double d = fabs(a - b);
+    return d > 0.5 ? 1.0 - d : d;
+}
+
+/* float32 against float64 on the same u (exact in both).  Points: absolute 4e-6
+ * (some float32 ulps of 1; the Phong exponent amplifies u's rounding a little); pdf:
+ * relative 1e-4 at points away from the support edge; inverse: absolute 2e-5, with
+ * the azimuth compared across its seam. */
+static void compare_precisions(const char *name, int dout) {
+    int i, k;
+    double worst_f = 0, worst_p = 0, worst_i = 0;
+    char what[160];
+    for (i = 0; i < NPTS; ++i) {
+        double rel;
+        /* u = 1 clamps to 1 - 2^-24 in float32 but 1 - 2^-53 in float64: a different
+         * sample by design (the far tail of a lobe), so it is not compared */
+        if (u_all[i][0] == 1.0 || u_all[i][1] == 1.0) continue;
+        for (k = 0; k < dout; ++k) {
+            double d = fabs(res32.fwd[i][k] - res64.fwd[i][k]);
+            if (d > worst_f) worst_f = d;
+        }
+        rel = fabs(res32.pdf[i] - res64.pdf[i]) / res64.pdf[i];
+        if (i < NRAND && rel > worst_p) worst_p = rel;
+        for (k = 0; k < 2; ++k) {
+            /* u.x -> 0 is the pole (or centre) of every map here, where the azimuth is
+             * ill-conditioned (|d phi| ~ eps / sin(theta)), and undefined at u.x = 0 */
+            double d = wrap_dist(res32.inv[i][k], res64.inv[i][k]);
+            if (d > worst_i && (k == 0 || u_all[i][0] > 1e-6)) worst_i = d;
+        }
+    }
+    snprintf(what, sizeof what, "f32 ~ f64 forward (worst %.3g)", worst_f);
+    check(worst_f <= 4e-6, what, name);
+    snprintf(what, sizeof what, "f32 ~ f64 pdf (worst relative %.3g)", worst_p);
+    check(worst_p <= 1e-4, what, name);
+    snprintf(what, sizeof what, "f32 ~ f64 inverse (worst %.3g)", worst_i);
+    check(worst_i <= 2e-5, what, name);
+}
+
+/* Round trip in float64: inverse(forward(u)) == u (azimuth compared across its seam). */
+static void check_round_trip(const char *name) {
+    int i;
+    double worst = 0;
+    char what[128];
+    for (i = 0; i < NRAND; ++i) {
+        double d = fmax(fabs(res64.inv[i][0] - u_all[i][0]), wrap_dist(res64.inv[i][1], u_all[i][1]));
+        if (d > worst) worst = d;
+    }
+    snprintf(what, sizeof what, "f64 round trip (worst %.3g)", worst);
+    check(worst <= 1e-9, what, name);
+}
+
+#define RUN_ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc)   \
+    test_##stem##_f32(&res32);                                                               \
+    test_##stem##_f64(&res64);                                                               \
+    compare_precisions(#stem, dout);                                                         \
+    check_round_trip(#stem);
+
+/* PCG32 against the reference implementation's demo stream (seed 42, stream 54). */
+static void test_pcg32(void) {
+    static const uint32_t want[6] = {0xa15c02b7u, 0x7b47f409u, 0xba1d3330u,
+                                     0x83d2f293u, 0xbfa4784bu, 0xcbed606eu};
+    mcw_pcg32 rng;
+    int i, ok = 1;
+    mcw_pcg32_seed(&rng, 42u, 54u);
+    for (i = 0; i < 6; ++i) ok &= mcw_pcg32_next_u32(&rng) == want[i];
+    check(ok, "matches the reference stream", "pcg32");
+    mcw_pcg32_init(&rng, 42u, 54u);
+    check(mcw_pcg32_next_u32(&rng) == want[0], "compiled seeding == inline seeding", "pcg32");
+}
+
+/* Point sets: one point per stratum, in [0, 1), f32 == f64 to rounding. */
+static void test_pointsets(void) {
+    enum { N = 97, NX = 7, NY = 5, D = 4 };
+    static double s64[N], g64[NX * NY * 2], l64[N * D];
+    static float s32[N], g32[NX * NY * 2];
+    int i, j, ok = 1, ok32 = 1;
+    mcw_pcg32 rng;
+    mcw_pcg32_seed(&rng, 1u, 2u);
+    check(mcw_stratified_1d_f64_n(N, &rng, 1, s64) == MCW_OK, "status", "stratified_1d");
+    mcw_pcg32_seed(&rng, 1u, 2u);
+    check(mcw_stratified_1d_f32_n(N, &rng, 1, s32) == MCW_OK, "status", "stratified_1d");
+    for (i = 0; i < N; ++i) {
+        ok &= s64[i] >= (double)i / N && s64[i] < (double)(i + 1) / N && s64[i] < 1;
+        ok32 &= fabs((double)s32[i] - s64[i]) <= 1e-7 && s32[i] < 1.0f;
+    }
+    check(ok, "one point per stratum", "stratified_1d");
+    check(ok32, "float32 == float64 to rounding", "stratified_1d");
+
+    ok = 1;
+    mcw_pcg32_seed(&rng, 3u, 4u);
+    check(mcw_jittered_2d_f64_n(NX, NY, &rng, 1, g64) == MCW_OK, "status", "jittered_2d");
+    for (i = 0; i < NX * NY; ++i) {
+        int cx = i % NX, cy = i / NX;
+        ok &= (int)(g64[2 * i] * NX) == cx && (int)(g64[2 * i + 1] * NY) == cy;
+    }
+    check(ok, "one point per cell, row-major", "jittered_2d");
+    check(mcw_jittered_2d_f32_n(NX, NY, NULL, 0, g32) == MCW_OK, "no rng needed without jitter", "jittered_2d");
+    check(g32[0] == 0.5f / NX && g32[1] == 0.5f / NY, "cell centres without jitter", "jittered_2d");
+
+    mcw_pcg32_seed(&rng, 5u, 6u);
+    check(mcw_latin_hypercube_f64_n(N, D, &rng, 1, l64) == MCW_OK, "status", "latin_hypercube");
+    for (j = 0; j < D; ++j) {
+        static int seen[N];
+        int ok_j = 1;
+        memset(seen, 0, sizeof seen);
+        for (i = 0; i < N; ++i) {
+            int s = (int)(l64[i * D + j] * N);
+            ok_j &= s >= 0 && s < N && !seen[s];
+            if (s >= 0 && s < N) seen[s] = 1;
+        }
+        check(ok_j, "each coordinate hits every stratum once", "latin_hypercube");
+    }
+    check(mcw_latin_hypercube_f64_n(N, D, NULL, 1, l64) == MCW_ERR_NULL, "NULL rng", "latin_hypercube");
+}
+
+/* Rejection: points inside the open disk, about 4/pi candidates per point. */
+static void test_rejection(void) {
+    enum { N = 100000 };
+    static double p[2 * N];
+    uint64_t candidates = 0;
+    double ratio;
+    int i, inside = 1;
+    mcw_pcg32 rng;
+    mcw_pcg32_seed(&rng, 9u, 9u);
+    check(mcw_sample_uniform_disk_rejection_f64_n(N, &rng, p, &candidates) == MCW_OK, "status",
+          "rejection");
+    for (i = 0; i < N; ++i) inside &= p[2 * i] * p[2 * i] + p[2 * i + 1] * p[2 * i + 1] < 1;
+    check(inside, "inside the unit disk", "rejection");
+    ratio = (double)candidates / N;
+    /* acceptance pi/4: 1.2732 candidates per point, sd of the ratio ~0.0017 at N = 1e5 */
+    check(fabs(ratio - 4 / 3.14159265358979) < 0.01, "candidates per point near 4/pi", "rejection");
+}
+
+/* The Duff et al. frame is orthonormal, including at n = -z and near it. */
+static void test_frame(void) {
+    static const double ns[4][3] = {{0, 0, 1}, {0, 0, -1}, {1e-9, 0, -1}, {0.6, 0, -0.8}};
+    int i, ok = 1;
+    for (i = 0; i < 4; ++i) {
+        double len = sqrt(ns[i][0] * ns[i][0] + ns[i][1] * ns[i][1] + ns[i][2] * ns[i][2]);
+        mcw_frame_f64 f = mcw_frame_from_normal_f64(
+            mcw_make_vec3_f64(ns[i][0] / len, ns[i][1] / len, ns[i][2] / len));
+        ok &= fabs(mcw_dot_f64(f.s, f.s) - 1) < 1e-15 && fabs(mcw_dot_f64(f.t, f.t) - 1) < 1e-15;
+        ok &= fabs(mcw_dot_f64(f.s, f.t)) < 1e-15 && fabs(mcw_dot_f64(f.s, f.n)) < 1e-15 &&
+              fabs(mcw_dot_f64(f.t, f.n)) < 1e-15;
+    }
+    check(ok, "orthonormal about +z, -z, near -z and oblique", "frame");
+}
+
+int main(void) {
+    make_inputs();
+    MCW_REGISTRY(RUN_ENTRY)
+    test_pcg32();
+    test_pointsets();
+    test_rejection();
+    test_frame();
+    check(mcw_registry_size() > 0 && mcw_registry_get(mcw_registry_size()) == NULL,
+          "registry table size and bounds", "registry");
+    printf("%d passed, %d failed\n", passed, failed);
+    return failed != 0;
+}
