@@ -86,8 +86,13 @@ static inline MCW_VEC2 MCW_FN(mcw_phong_lobe_to_square)(MCW_VEC3 w, MCW_T expone
  *  is not normal to: that is the caller's visibility test. */
 static inline MCW_VEC3 MCW_FN(mcw_square_to_phong_lobe_axis)(MCW_VEC2 u, MCW_T exponent,
                                                              MCW_VEC3 axis) {
+    /* The rotation adds a few ulps of error to cos(theta) = w.axis; a sample at the rim
+     * (local z ~ ulp, reachable for n < ~0.1) could land just below the horizon, where
+     * the pdf is 0.  Keep local z >= 8 ulp so every sample has pdf > 0. */
+    MCW_T t = MCW_FN(mcw__phong_t)(u.x, exponent);
+    t = t > 1 - MCW_SUPPORT_SLACK ? 1 - MCW_SUPPORT_SLACK : t;
     return MCW_FN(mcw_frame_to_world)(MCW_FN(mcw_frame_from_normal)(axis),
-                                      MCW_FN(mcw_square_to_phong_lobe)(u, exponent));
+                                      MCW_FN(mcw__lobe_dir)(t, u.y));
 }
 
 /** Density of mcw_square_to_phong_lobe_axis per unit solid angle:
