@@ -22,7 +22,7 @@ SOURCES := $(ALL_MODULES:%=csrc/%.c) csrc/registry.c
 upper = $(shell echo $(1) | tr a-z A-Z)
 SELECT := -DMCW_SELECT_MODULES $(foreach m,$(MODULES),-DMCW_HAVE_$(call upper,$(m))=1)
 
-.PHONY: all test test-c test-headers test-select test-py report bench lib clean
+.PHONY: all test test-c test-headers test-select test-py report bench docs lib clean
 
 all: $(VENV)/.built
 
@@ -75,3 +75,9 @@ report: $(VENV)/.built
 
 clean:
 	rm -rf $(BUILD) python/mcwarp/_mcwarp*.so python/mcwarp/_mcwarp.c *.egg-info python/*.egg-info
+
+bench: $(VENV)/.built
+	$(PY) -m mcwarp.bench
+
+docs: $(VENV)/.built
+	$(PY) -m mcwarp._docs README.md

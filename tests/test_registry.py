@@ -55,8 +55,10 @@ def test_docstrings_name_the_measure_and_siblings(warp):
             assert p.name in f.__doc__
 
 
-def test_readme_api_table_lists_every_warp():
+def test_readme_api_table_is_the_generated_one():
+    from mcwarp import _docs
     readme = open(os.path.join(ROOT, "README.md")).read()
+    assert _docs.block() in readme, "README.md's warp table is stale: run `make docs`"
     for w in WARPS:
         assert f"`{w.stem}`" in readme, f"README API table lacks {w.stem}"
 

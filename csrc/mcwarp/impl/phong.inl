@@ -44,9 +44,12 @@ static inline MCW_T MCW_FN(mcw__phong_t)(MCW_T ux, MCW_T exponent) {
     return exponent >= 0 ? t : MCW_NAN;
 }
 
-/* The density given t = 1 - cos(theta), t < 1. */
-static inline MCW_T MCW_FN(mcw__phong_density)(MCW_T t, MCW_T exponent) {
-    MCW_T p = (exponent + 1) * MCW_INV_2PI * MCW_EXP(exponent * MCW_LOG1P(-t));
+/* The density at a direction with cos(theta) = c > 0 and t = 1 - c.  log(cos) comes
+ * from log1p(-t) near the axis (t computed without cancellation) and from log(c) away
+ * from it, where c is accurate and t, rounded, may exceed 1 at the horizon. */
+static inline MCW_T MCW_FN(mcw__phong_density)(MCW_T t, MCW_T c, MCW_T exponent) {
+    MCW_T log_cos = t < MCW_R(0.5) ? MCW_LOG1P(-t) : MCW_LOG(c);
+    MCW_T p = (exponent + 1) * MCW_INV_2PI * MCW_EXP(exponent * log_cos);
     return exponent >= 0 ? p : MCW_NAN;
 }
 
@@ -68,7 +71,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_phong_lobe)(MCW_VEC2 u, MCW_T expone
 /** Density of mcw_square_to_phong_lobe per unit solid angle: (n + 1)/(2 pi) cos^n(theta)
  *  for z > 0, 0 otherwise; 1 - cos(theta) from (x^2 + y^2)/(1 + z), exact near the axis. */
 static inline MCW_T MCW_FN(mcw_square_to_phong_lobe_pdf)(MCW_VEC3 w, MCW_T exponent) {
-    return w.z > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw__one_minus_z)(w), exponent)
+    return w.z > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw__one_minus_z)(w), w.z, exponent)
                    : MCW_R(0.0);
 }
 
@@ -100,8 +103,9 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_phong_lobe_axis)(MCW_VEC2 u, MCW_T e
  *  from mcw_one_minus_cos (a cross product), never from 1 - w.axis. */
 static inline MCW_T MCW_FN(mcw_square_to_phong_lobe_axis_pdf)(MCW_VEC3 w, MCW_T exponent,
                                                               MCW_VEC3 axis) {
-    MCW_T t = MCW_FN(mcw_one_minus_cos)(w, axis);
-    return t < 1 ? MCW_FN(mcw__phong_density)(t, exponent) : MCW_R(0.0);
+    MCW_T c = MCW_FN(mcw_dot)(w, axis);
+    return c > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw_one_minus_cos)(w, axis), c, exponent)
+                 : MCW_R(0.0);
 }
 
 /** Inverse of mcw_square_to_phong_lobe_axis, in [0, 1 - ulp]^2: u.x from

@@ -32,6 +32,7 @@
 #define MCW_SQRT sqrtf
 #define MCW_EXP expf
 #define MCW_EXPM1 expm1f
+#define MCW_LOG logf
 #define MCW_LOG1P log1pf
 #define MCW_SIN sinf
 #define MCW_COS cosf
@@ -52,6 +53,7 @@
 #define MCW_SQRT sqrt
 #define MCW_EXP exp
 #define MCW_EXPM1 expm1
+#define MCW_LOG log
 #define MCW_LOG1P log1p
 #define MCW_SIN sin
 #define MCW_COS cos

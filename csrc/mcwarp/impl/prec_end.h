@@ -10,6 +10,7 @@
 #undef MCW_SQRT
 #undef MCW_EXP
 #undef MCW_EXPM1
+#undef MCW_LOG
 #undef MCW_LOG1P
 #undef MCW_SIN
 #undef MCW_COS

@@ -1,0 +1,637 @@
+"""Tests of mcwarp.validate against pure-numpy reference samplers and densities.
+
+Every chi-square test expected to pass runs at the per-test level given by the Sidak
+correction of a family-wise level of 0.01 over all of them (``LEVEL``), with fixed seeds,
+so the file is deterministic; the power tests must reject at that same level.
+"""
+import importlib.util
+import math
+import pathlib
+import sys
+import warnings
+
+import numpy as np
+import pytest
+
+try:
+    from mcwarp import validate
+except ImportError:  # extension not built: validate imports nothing from mcwarp
+    _PATH = pathlib.Path(__file__).resolve().parents[1] / "python" / "mcwarp" / "validate.py"
+    _SPEC = importlib.util.spec_from_file_location("mcwarp_validate_standalone", _PATH)
+    validate = importlib.util.module_from_spec(_SPEC)
+    sys.modules[_SPEC.name] = validate
+    _SPEC.loader.exec_module(validate)
+
+Domain = validate.Domain
+FAMILY_ALPHA = 0.01
+TILTED = np.array([1.0, 2.0, 3.0]) / math.sqrt(14.0)
+NEAR_MINUS_Z = np.array([1e-9, 0.0, -1.0])  # exercises the s = -1 branch of the frame
+
+
+# --------------------------------------------------------------------------- references
+
+def frame(axis):
+    """Orthonormal (b1, b2) about ``axis`` by Gram-Schmidt, independent of the module's."""
+    n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    helper = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    b1 = helper - (helper @ n) * n
+    b1 /= np.linalg.norm(b1)
+    return b1, np.cross(n, b1), n
+
+
+def lift(t, phi, axis):
+    """Unit vectors at t = 1 - cos(theta) and azimuth phi about ``axis``."""
+    b1, b2, n = frame(axis)
+    s = np.sqrt(t * (2.0 - t))
+    return ((s * np.cos(phi))[:, None] * b1 + (s * np.sin(phi))[:, None] * b2
+            + (1.0 - t)[:, None] * n)
+
+
+def t_about(w, axis):
+    """1 - cos(theta) about ``axis``, accurate near the axis: |w - axis|^2 / 2."""
+    n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    return ((w - n) ** 2).sum(axis=1) / 2.0
+
+
+def interval_sampler(n, rng):
+    return rng.random((n, 1))
+
+
+def interval_pdf(x):
+    return np.where((x[:, 0] >= 0.0) & (x[:, 0] <= 1.0), 1.0, 0.0)
+
+
+def square_sampler(n, rng):
+    return rng.random((n, 2))
+
+
+def square_pdf(x):
+    return np.where(((x >= 0.0) & (x <= 1.0)).all(axis=1), 1.0, 0.0)
+
+
+def disk_sampler(n, rng, scale=1.0):
+    u = rng.random((n, 2))
+    r, phi = scale * np.sqrt(u[:, 0]), 2.0 * np.pi * u[:, 1]
+    return np.stack([r * np.cos(phi), r * np.sin(phi)], axis=1)
+
+
+def disk_pdf(x):
+    return np.where((x * x).sum(axis=1) <= 1.0, 1.0 / np.pi, 0.0)
+
+
+def sphere_sampler(n, rng):
+    u = rng.random((n, 2))
+    return lift(2.0 * u[:, 0], 2.0 * np.pi * u[:, 1], (0.0, 0.0, 1.0))
+
+
+def sphere_pdf(w):
+    return np.full(len(w), 1.0 / (4.0 * np.pi))
+
+
+def cosine_sampler(axis):
+    """Malley's method: a uniform disk point (sqrt radius) lifted to the hemisphere."""
+    def sample(n, rng):
+        u = rng.random((n, 2))
+        z = np.sqrt(1.0 - u[:, 0])  # r^2 = u0, z = sqrt(1 - r^2) > 0
+        return lift(1.0 - z, 2.0 * np.pi * u[:, 1], axis)
+    return sample
+
+
+def cosine_pdf(axis):
+    n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    return lambda w: np.maximum(w @ n, 0.0) / np.pi
+
+
+def uniform_hemisphere_pdf(axis):
+    n = np.asarray(axis, dtype=float) / np.linalg.norm(axis)
+    return lambda w: np.where(w @ n >= 0.0, 1.0 / (2.0 * np.pi), 0.0)
+
+
+def phong_sampler(exponent, axis):
+    """cos^n lobe: t = 1 - u^(1/(n+1)) = -expm1(log1p(-u) / (n+1)), u in [0, 1)."""
+    def sample(n, rng):
+        u = rng.random((n, 2))
+        t = -np.expm1(np.log1p(-u[:, 0]) / (exponent + 1.0))
+        return lift(t, 2.0 * np.pi * u[:, 1], axis)
+    return sample
+
+
+def phong_pdf(exponent, axis):
+    """(n+1)/(2 pi) cos^n(theta) on the hemisphere about ``axis``, per unit solid angle."""
+    def pdf(w):
+        t = t_about(w, axis)
+        inside = t < 1.0
+        log_cos = np.log1p(-np.where(inside, t, 0.0))
+        return np.where(inside, (exponent + 1.0) / (2.0 * np.pi) * np.exp(exponent * log_cos),
+                        0.0)
+    return pdf
+
+
+def phong_t_max(exponent, outside=1e-3):
+    """t beyond which a cos^n lobe holds ``outside`` of its mass: (1 - t)^(n+1) = outside."""
+    return -np.expm1(math.log(outside) / (exponent + 1.0))
+
+
+def cone_t(half_angle):
+    return 2.0 * math.sin(half_angle / 2.0) ** 2
+
+
+def cone_sampler(half_angle, axis):
+    t_c = cone_t(half_angle)
+    def sample(n, rng):
+        u = rng.random((n, 2))
+        return lift(u[:, 0] * t_c, 2.0 * np.pi * u[:, 1], axis)
+    return sample
+
+
+def cone_pdf(half_angle, axis):
+    t_c = cone_t(half_angle)
+    return lambda w: np.where(t_about(w, axis) <= t_c, 1.0 / (2.0 * np.pi * t_c), 0.0)
+
+
+# --------------------------------------------------------------------------- exact probabilities
+
+def cap_rows_exact(cdf, t_max, res):
+    """Exact (n_t, n_phi) cell probabilities and outer probability for a pdf symmetric about
+    the axis, from its CDF in t."""
+    n_phi, n_t = res
+    edges = np.linspace(0.0, t_max, n_t + 1)
+    rows = np.diff(cdf(edges)) / n_phi
+    return np.repeat(rows[:, None], n_phi, axis=1), 1.0 - cdf(np.array([t_max]))[0]
+
+
+def disk_cells_exact(res):
+    """Exact probabilities of the planar cells of the uniform disk (area / pi), by scipy quad."""
+    from scipy.integrate import quad
+
+    edges = np.linspace(-1.0, 1.0, res + 1)
+    out = np.zeros((res, res))
+    for j in range(res):
+        y0, y1 = edges[j], edges[j + 1]
+        for i in range(res):
+            x0, x1 = edges[i], edges[i + 1]
+            far = max(x0 * x0, x1 * x1) + max(y0 * y0, y1 * y1)
+            near = (0.0 if x0 * x1 <= 0 else min(x0 * x0, x1 * x1)) + \
+                   (0.0 if y0 * y1 <= 0 else min(y0 * y0, y1 * y1))
+            if far <= 1.0:
+                out[j, i] = (x1 - x0) * (y1 - y0)
+            elif near < 1.0:
+                def height(x, y0=y0, y1=y1):
+                    h = math.sqrt(max(1.0 - x * x, 0.0))
+                    return max(0.0, min(y1, h) - max(y0, -h))
+                out[j, i] = quad(height, x0, x1, limit=200, epsabs=1e-15, epsrel=1e-13)[0]
+    return out / np.pi
+
+
+def assert_expected_close(result, probabilities, outside=0.0):
+    """The module's stated quadrature tolerance: |error| <= max(1e-3, 1e-7 * count)."""
+    n = result.n_samples
+    exact = n * np.asarray(probabilities)
+    assert np.isfinite(result.expected).all()
+    assert result.expected.shape == exact.shape
+    err = np.abs(result.expected - exact)
+    assert (err <= np.maximum(1e-3, 1e-7 * exact)).all(), err.max()
+    assert abs(result.expected_outside - n * outside) <= max(1e-3, 1e-7 * n * outside)
+
+
+# --------------------------------------------------------------------------- chi-square: passes
+
+def sphere_cdf(t):
+    return t / 2.0
+
+
+def cosine_cdf(t):
+    t = np.minimum(t, 1.0)
+    return t * (2.0 - t)
+
+
+def phong_cdf(exponent):
+    def cdf(t):
+        with np.errstate(divide="ignore"):  # log1p(-1) = -inf at the rim: cdf 1
+            return -np.expm1((exponent + 1.0) * np.log1p(-np.minimum(t, 1.0)))
+    return cdf
+
+
+def cone_cdf(half_angle):
+    t_c = cone_t(half_angle)
+    return lambda t: np.minimum(t, t_c) / t_c
+
+
+PHONG_N = 1e4
+CONE = 1e-3
+PASS_CASES = {
+    "interval": (interval_sampler, interval_pdf, Domain.interval(), {}, None),
+    "interval-flat-output": (lambda n, rng: rng.random(n), interval_pdf, Domain.interval(),
+                             {"res": 10}, None),
+    "square": (square_sampler, square_pdf, Domain.square(), {}, None),
+    "square-float32-even-res": (lambda n, rng: rng.random((n, 2), dtype=np.float32),
+                                square_pdf, Domain.square(), {"res": 20}, None),
+    "disk": (disk_sampler, disk_pdf, Domain.disk(), {}, "disk"),
+    "sphere": (sphere_sampler, sphere_pdf, Domain.sphere(TILTED), {},
+               (sphere_cdf, 2.0)),
+    "cosine": (cosine_sampler((0, 0, 1)), cosine_pdf((0, 0, 1)), Domain.hemisphere(), {},
+               (cosine_cdf, 1.0)),
+    "cosine-minus-z": (cosine_sampler(NEAR_MINUS_Z), cosine_pdf(NEAR_MINUS_Z),
+                       Domain.hemisphere(NEAR_MINUS_Z), {"res": (15, 21)}, (cosine_cdf, 1.0)),
+    "phong-1e4": (phong_sampler(PHONG_N, TILTED), phong_pdf(PHONG_N, TILTED),
+                  Domain.cap(TILTED, phong_t_max(PHONG_N)), {},
+                  (phong_cdf(PHONG_N), phong_t_max(PHONG_N))),
+    # a lobe far narrower than the cells: all its mass in the row about the axis
+    "phong-1e6-coarse": (phong_sampler(1e6, TILTED), phong_pdf(1e6, TILTED),
+                         Domain.hemisphere(TILTED), {"res": 11}, (phong_cdf(1e6), 1.0)),
+    # the cap stops just short of the cone's edge: 1e-3 of the mass lies beyond it
+    "cone-edge-beyond-cap": (cone_sampler(CONE, TILTED), cone_pdf(CONE, TILTED),
+                             Domain.cap(TILTED, (1.0 - 1e-3) * cone_t(CONE)), {},
+                             (cone_cdf(CONE), (1.0 - 1e-3) * cone_t(CONE))),
+    # the cone's edge cuts through the last rows of cells
+    "cone-edge-in-cells": (cone_sampler(CONE, NEAR_MINUS_Z), cone_pdf(CONE, NEAR_MINUS_Z),
+                           Domain.cap(NEAR_MINUS_Z, 1.05 * cone_t(CONE)), {},
+                           (cone_cdf(CONE), 1.05 * cone_t(CONE))),
+}
+# the chi-square tests that must pass: PASS_CASES, test_result_fields_and_text and
+# test_pooling_small_cells
+LEVEL = validate.sidak(FAMILY_ALPHA, len(PASS_CASES) + 2)
+
+
+@pytest.mark.parametrize("name", list(PASS_CASES))
+def test_correct_sampler_passes(name):
+    sampler, pdf, domain, options, exact = PASS_CASES[name]
+    result = validate.chi2_test(sampler, pdf, domain, alpha=LEVEL, **options)
+    assert np.isfinite(result.statistic) and np.isfinite(result.pvalue)
+    assert result.passed, str(result)
+    assert result.pvalue >= LEVEL
+    assert "not finite" not in result.message and "outside" not in result.message
+    assert result.observed.sum() + result.observed_outside == result.n_samples == 1_000_000
+    # not renormalised, yet the total expected count is n to the summed quadrature tolerance
+    total = result.expected.sum() + result.expected_outside
+    n_cells = result.expected.size + (result.domain.kind == "cap" and result.domain.t_max < 2)
+    assert abs(total - result.n_samples) <= 1e-3 * n_cells + 1e-7 * result.n_samples
+    if exact == "disk":
+        assert_expected_close(result, disk_cells_exact(result.observed.shape[0]))
+        assert (result.expected[0, 0] == 0.0) and (result.expected[-1, -1] == 0.0)
+    elif exact is not None:
+        cdf, t_max = exact
+        res = options.get("res", (31, 31))
+        cells, outside = cap_rows_exact(cdf, t_max, (res, res) if np.ndim(res) == 0 else res)
+        assert_expected_close(result, cells, outside)
+
+
+def test_result_is_deterministic_and_depends_on_seed():
+    first = validate.chi2_test(square_sampler, square_pdf, Domain.square(), n_samples=20_000,
+                               res=7, seed=5)
+    again = validate.chi2_test(square_sampler, square_pdf, Domain.square(), n_samples=20_000,
+                               res=7, seed=5)
+    other = validate.chi2_test(square_sampler, square_pdf, Domain.square(), n_samples=20_000,
+                               res=7, seed=6)
+    assert np.array_equal(first.observed, again.observed)
+    assert first.statistic == again.statistic
+    assert not np.array_equal(first.observed, other.observed)
+
+
+def test_result_fields_and_text():
+    result = validate.chi2_test(phong_sampler(PHONG_N, TILTED), phong_pdf(PHONG_N, TILTED),
+                                Domain.cap(TILTED, phong_t_max(PHONG_N)), n_samples=200_000,
+                                res=(9, 11), alpha=LEVEL)
+    assert result.observed.shape == result.expected.shape == (11, 9)
+    assert result.observed.dtype == np.int64 and result.expected.dtype == np.float64
+    assert result.expected.min() > 5.0 and "pooled" not in result.message
+    assert result.dof == result.observed.size  # 99 cells + the outer one - 1
+    assert result.alpha == LEVEL and result.passed
+    assert result.observed_outside > 0 and abs(result.expected_outside - 200.0) < 1e-3
+    text = str(result)
+    assert text.startswith("chi-square test passed") and "beyond t_max" in text
+    with pytest.raises(AttributeError):
+        result.passed = False
+    with pytest.raises(ValueError):
+        result.observed[0, 0] = 1
+
+
+def test_pooling_small_cells():
+    # a broad binning of a Phong lobe: most cells expect almost nothing and get pooled
+    result = validate.chi2_test(phong_sampler(300.0, (0, 0, 1)), phong_pdf(300.0, (0, 0, 1)),
+                                Domain.hemisphere(), n_samples=20_000, res=15, alpha=LEVEL)
+    assert "pooled" in result.message
+    assert result.dof < result.observed.size - 1
+    assert result.passed, str(result)
+
+
+def test_pearson_pooling_keeps_every_sample():
+    # private helper: 0.5 + 1 + 2 expect 3.5 < 5, so they join the smallest regular cell
+    observed = np.array([20, 1, 10, 0, 2])
+    expected = np.array([20.0, 0.5, 10.0, 1.0, 2.0])
+    statistic, n_bins, n_pooled = validate._pearson(observed, expected, 5.0)
+    assert (n_bins, n_pooled) == (2, 3)
+    assert statistic == pytest.approx((13 - 13.5) ** 2 / 13.5)
+    # 0.5 + 1 + 1.5 + 2 close a pool of 5; the last 3 joins it rather than being dropped
+    observed = np.array([3, 9, 0, 1, 2, 30, 1])
+    expected = np.array([3.0, 10.0, 0.5, 1.0, 2.0, 20.0, 1.5])
+    statistic, n_bins, n_pooled = validate._pearson(observed, expected, 5.0)
+    assert (n_bins, n_pooled) == (3, 5)
+    assert statistic == pytest.approx((7 - 8) ** 2 / 8 + (9 - 10) ** 2 / 10 + 10 ** 2 / 20)
+
+
+# --------------------------------------------------------------------------- chi-square: power
+
+def test_rejects_cosine_samples_against_uniform_pdf():
+    result = validate.chi2_test(cosine_sampler((0, 0, 1)), uniform_hemisphere_pdf((0, 0, 1)),
+                                Domain.hemisphere(), n_samples=100_000, alpha=LEVEL)
+    assert not result.passed
+    assert result.pvalue < LEVEL and np.isfinite(result.statistic)
+    assert "p-value" in result.message
+
+
+def test_rejects_phong_with_wrong_exponent():
+    wrong = phong_pdf(1.05 * PHONG_N, TILTED)
+    result = validate.chi2_test(phong_sampler(PHONG_N, TILTED), wrong,
+                                Domain.cap(TILTED, phong_t_max(PHONG_N)), n_samples=200_000,
+                                alpha=LEVEL)
+    assert not result.passed and result.pvalue < LEVEL
+
+
+def test_rejects_wrong_normalisation():
+    result = validate.chi2_test(interval_sampler, lambda x: 1.01 * interval_pdf(x),
+                                Domain.interval(), res=11, alpha=LEVEL)
+    assert abs(result.expected.sum() - 1.01e6) < 1e-3  # not renormalised
+    assert not result.passed and result.pvalue < LEVEL
+
+
+def test_rejects_uniform_radius_disk():
+    def sampler(n, rng):
+        u = rng.random((n, 2))
+        return np.stack([u[:, 0] * np.cos(2 * np.pi * u[:, 1]),
+                         u[:, 0] * np.sin(2 * np.pi * u[:, 1])], axis=1)
+    result = validate.chi2_test(sampler, disk_pdf, Domain.disk(), n_samples=100_000,
+                                alpha=LEVEL)
+    assert not result.passed and result.pvalue < LEVEL
+
+
+def test_disk_samples_beyond_rim_are_hard_failure():
+    result = validate.chi2_test(lambda n, rng: disk_sampler(n, rng, scale=1.001), disk_pdf,
+                                Domain.disk(), n_samples=100_000)
+    assert not result.passed and result.pvalue == 0.0
+    assert "outside the domain" in result.message
+    count = int(result.message.split(" samples were outside")[0].split()[-1])
+    assert 100 < count < 400  # about 1e5 * (1 - 1/1.001^2) = 200
+
+
+def test_hemisphere_samples_below_horizon_are_hard_failure():
+    result = validate.chi2_test(sphere_sampler, cosine_pdf((0, 0, 1)), Domain.hemisphere(),
+                                n_samples=10_000)
+    assert not result.passed and result.pvalue == 0.0
+    assert result.expected_outside == 0.0 and result.observed_outside > 4000
+    assert "zero expected count" in result.message
+
+
+def test_non_finite_samples_are_hard_failure():
+    def sampler(n, rng):
+        points = square_sampler(n, rng)
+        points[:3, 1] = np.nan
+        points[3, 0] = np.inf
+        return points
+    result = validate.chi2_test(sampler, square_pdf, Domain.square(), n_samples=10_000, res=5)
+    assert not result.passed and result.pvalue == 0.0
+    assert "4 samples were not finite" in result.message
+    assert result.observed.sum() == 10_000 - 4
+
+
+def test_non_unit_directions_are_hard_failure():
+    result = validate.chi2_test(lambda n, rng: 1.01 * sphere_sampler(n, rng), sphere_pdf,
+                                Domain.sphere(), n_samples=1000, res=3)
+    assert not result.passed and "1000 samples were outside" in result.message
+
+
+def test_square_samples_outside_are_hard_failure():
+    result = validate.chi2_test(lambda n, rng: square_sampler(n, rng) * 1.1, square_pdf,
+                                Domain.square(), n_samples=10_000, res=5)
+    assert not result.passed and "outside the domain" in result.message
+
+
+def test_refinement_limit_is_reported(monkeypatch):
+    # a density with a circular jump across planar cells cannot converge on a tiny budget
+    monkeypatch.setattr(validate, "_MAX_EVALS", 10_000)
+    inner = lambda x: np.where((x * x).sum(axis=1) <= 0.25, 4.0 / np.pi, 0.0)
+    result = validate.chi2_test(lambda n, rng: disk_sampler(n, rng, scale=0.5), inner,
+                                Domain.disk(), n_samples=10_000, res=11)
+    assert "quadrature tolerance" in result.message
+
+
+# --------------------------------------------------------------------------- arguments
+
+def test_invalid_arguments_raise():
+    args = (square_sampler, square_pdf, Domain.square())
+    for alpha in (0.0, 1.0, -0.1, 1.5, "x"):
+        with pytest.raises(ValueError, match="alpha"):
+            validate.chi2_test(*args, n_samples=100, alpha=alpha)
+    for res in (0, -3, 2.5):
+        with pytest.raises(ValueError, match="res"):
+            validate.chi2_test(*args, n_samples=100, res=res)
+    with pytest.raises(ValueError, match="res"):
+        validate.chi2_test(sphere_sampler, sphere_pdf, Domain.sphere(), n_samples=100,
+                           res=(3, 4, 5))
+    with pytest.raises(ValueError, match="n_samples"):
+        validate.chi2_test(*args, n_samples=0)
+    with pytest.raises(ValueError, match="min_expected"):
+        validate.chi2_test(*args, n_samples=100, min_expected=0.0)
+    with pytest.raises(ValueError, match="domain"):
+        validate.chi2_test(square_sampler, square_pdf, "square", n_samples=100)
+
+
+def test_sampler_of_wrong_shape_names_the_shape():
+    with pytest.raises(ValueError, match=r"shape \(100, 3\).*\(100, 2\)"):
+        validate.chi2_test(lambda n, rng: rng.random((n, 3)), square_pdf, Domain.square(),
+                           n_samples=100)
+    with pytest.raises(ValueError, match=r"shape \(100, 2\).*\(100, 3\)"):
+        validate.chi2_test(square_sampler, sphere_pdf, Domain.sphere(), n_samples=100)
+
+
+def test_bad_pdf_output_raises():
+    with pytest.raises(ValueError, match=r"pdf returned an array of shape"):
+        validate.chi2_test(square_sampler, lambda x: np.ones((len(x), 1)), Domain.square(),
+                           n_samples=100, res=3)
+    with pytest.raises(ValueError, match="negative or non-finite"):
+        validate.chi2_test(square_sampler, lambda x: square_pdf(x) - 2.0, Domain.square(),
+                           n_samples=100, res=3)
+    with pytest.raises(ValueError, match="negative or non-finite"):
+        validate.pdf_integral(lambda x: np.full(len(x), np.nan), Domain.disk())
+
+
+def test_sidak():
+    assert validate.sidak(0.05, 1) == pytest.approx(0.05, rel=1e-15)
+    assert validate.sidak(0.01, 10) == pytest.approx(1.0 - 0.99 ** 0.1, rel=1e-12)
+    level = validate.sidak(1e-12, 1000)
+    assert np.isfinite(level) and level == pytest.approx(1e-15, rel=1e-6)
+    assert 1.0 - (1.0 - validate.sidak(0.2, 7)) ** 7 == pytest.approx(0.2, rel=1e-12)
+    assert validate.sidak(0.01, 3) < 0.01 / 3 * 1.01
+    for alpha, m in ((0.0, 2), (1.0, 2), (-0.5, 2), (0.01, 0), (0.01, 2.5), (0.01, True)):
+        with pytest.raises(ValueError):
+            validate.sidak(alpha, m)
+
+
+def test_domains():
+    cap = Domain.cap((0.0, 0.0, 2.0), 0.5)
+    assert np.array_equal(cap.axis, [0.0, 0.0, 1.0]) and cap.axis.dtype == np.float64
+    with pytest.raises(ValueError):
+        cap.axis[0] = 1.0
+    with pytest.raises(AttributeError):
+        cap.t_max = 1.0
+    assert (cap.kind, cap.dim, cap.measure, cap.t_max) == ("cap", 3, "solid angle", 0.5)
+    assert Domain.hemisphere().t_max == 1.0 and Domain.sphere().t_max == 2.0
+    assert Domain.hemisphere() == Domain.cap((0, 0, 1), 1.0)
+    assert Domain.hemisphere() != Domain.sphere()
+    assert hash(Domain.disk()) == hash(Domain.disk())
+    assert [(d.dim, d.measure) for d in (Domain.interval(), Domain.square(), Domain.disk())] \
+        == [(1, "length"), (2, "area"), (2, "area")]
+    assert Domain.disk().axis is None and Domain.disk().t_max is None
+    assert repr(Domain.cap((0, 0, 1), 0.25)) == "Domain.cap(axis=(0.0, 0.0, 1.0), t_max=0.25)"
+    for bad in ({"t_max": 0.0}, {"t_max": 2.5}, {"t_max": None}, {"t_max": math.nan},
+                {"axis": (0, 0, 0), "t_max": 1.0}, {"axis": (1, 0), "t_max": 1.0},
+                {"axis": (np.inf, 0, 0), "t_max": 1.0}):
+        with pytest.raises(ValueError):
+            Domain.cap(**bad)
+    with pytest.raises(ValueError):
+        Domain("ball")
+    with pytest.raises(ValueError):
+        Domain("disk", axis=(0, 0, 1))
+
+
+# --------------------------------------------------------------------------- pdf integrals
+
+INTEGRAL_CASES = {
+    "interval": (interval_pdf, Domain.interval(), {}),
+    "square": (square_pdf, Domain.square(), {}),
+    "disk": (disk_pdf, Domain.disk(), {}),
+    "sphere": (sphere_pdf, Domain.sphere(TILTED), {}),
+    "sphere-pdf-over-hemisphere-domain": (sphere_pdf, Domain.hemisphere(), {}),
+    "cosine": (cosine_pdf(NEAR_MINUS_Z), Domain.hemisphere(NEAR_MINUS_Z), {}),
+    "phong-1e4": (phong_pdf(1e4, TILTED), Domain.hemisphere(TILTED), {}),
+    "phong-1e9": (phong_pdf(1e9, TILTED), Domain.hemisphere(TILTED), {}),
+    "phong-1e9-minus-z": (phong_pdf(1e9, NEAR_MINUS_Z), Domain.sphere(NEAR_MINUS_Z), {}),
+    "cone-1e-5": (cone_pdf(1e-5, TILTED), Domain.sphere(TILTED), {}),
+    "cone-1e-5-break": (cone_pdf(1e-5, TILTED), Domain.sphere(TILTED),
+                        {"breaks": [cone_t(1e-5)]}),
+    "cone-1e-3-cap": (cone_pdf(1e-3, (0, 0, 1)), Domain.cap((0, 0, 1), cone_t(1e-3)), {}),
+}
+
+
+@pytest.mark.parametrize("name", list(INTEGRAL_CASES))
+def test_pdf_integral_of_correct_pdfs_is_one(name):
+    pdf, domain, options = INTEGRAL_CASES[name]
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        value, error = validate.pdf_integral(pdf, domain, **options)
+    assert np.isfinite(value) and np.isfinite(error)
+    assert abs(value - 1.0) <= 1e-6
+    assert 0.0 <= error <= 1e-6
+    assert abs(value - 1.0) <= max(error, 1e-13)  # the estimate covers the actual error
+
+
+def test_pdf_integral_sees_scaling_and_leaks():
+    value, error = validate.pdf_integral(lambda w: 1.05 * phong_pdf(1e9, TILTED)(w),
+                                         Domain.hemisphere(TILTED))
+    assert np.isfinite(value) and abs(value - 1.05) <= 1.05e-6 and error <= 1.05e-6
+    # |cos| leaks the cosine lobe below the horizon: the whole sphere is integrated
+    value, _ = validate.pdf_integral(lambda w: np.abs(w[:, 2]) / np.pi, Domain.hemisphere())
+    assert np.isfinite(value) and abs(value - 2.0) <= 2e-6
+    value, _ = validate.pdf_integral(lambda x: 2.0 * disk_pdf(x), Domain.disk())
+    assert np.isfinite(value) and abs(value - 2.0) <= 2e-6
+
+
+@pytest.mark.parametrize("jump", np.linspace(0.013, 0.987, 25))
+def test_pdf_integral_finds_unannounced_jump(jump):
+    # a step anywhere, even near a rectangle's edge, and its error estimate covers the error
+    step = lambda x: np.where(x[:, 0] < jump, 1.0 / jump, 0.0)
+    value, error = validate.pdf_integral(step, Domain.interval())
+    assert np.isfinite(value) and abs(value - 1.0) <= 1e-6
+    assert abs(value - 1.0) <= error + 1e-15 and error <= 1e-6
+
+
+def test_pdf_integral_resolves_jumps_with_breaks():
+    step = lambda x: np.where(x[:, 0] < 0.3, 0.0, 1.0 / 0.7)
+    value, error = validate.pdf_integral(step, Domain.interval(), breaks=[0.3])
+    assert abs(value - 1.0) <= 1e-12 and error <= 1e-12
+    ring = lambda x: np.where((x * x).sum(axis=1) <= 0.25, 4.0 / np.pi, 0.0)
+    value, error = validate.pdf_integral(ring, Domain.disk(), breaks=[0.5])
+    assert abs(value - 1.0) <= 1e-12
+    with pytest.raises(ValueError, match="breaks"):
+        validate.pdf_integral(step, Domain.interval(), breaks=[1.5])
+    with pytest.raises(ValueError, match="breaks"):
+        validate.pdf_integral(sphere_pdf, Domain.sphere(), breaks=[0.0])
+    with pytest.raises(ValueError, match="rtol"):
+        validate.pdf_integral(step, Domain.interval(), rtol=0.0)
+    with pytest.raises(ValueError, match="t_min"):
+        validate.pdf_integral(sphere_pdf, Domain.sphere(), t_min=0.5)
+
+
+def test_pdf_integral_warns_at_refinement_limit(monkeypatch):
+    monkeypatch.setattr(validate, "_MAX_DEPTH", 3)
+    step = lambda x: np.where(x[:, 0] < 1.0 / 3.0, 0.0, 1.5)
+    with pytest.warns(RuntimeWarning, match="refinement limit"):
+        value, error = validate.pdf_integral(step, Domain.interval())
+    assert np.isfinite(value) and error > 1e-6
+
+
+# --------------------------------------------------------------------------- round trips
+
+def polar_forward(u):
+    r, phi = np.sqrt(u[:, 0]), 2.0 * np.pi * u[:, 1]
+    return np.stack([r * np.cos(phi), r * np.sin(phi)], axis=1)
+
+
+def polar_inverse(x, signed=False):
+    """Inverse of polar_forward; ``signed`` returns the azimuth in (-1/2, 1/2] instead."""
+    turn = np.arctan2(x[:, 1], x[:, 0]) / (2 * np.pi)
+    return np.stack([(x * x).sum(axis=1), turn if signed else np.mod(turn, 1.0)], axis=1)
+
+
+def test_round_trip_is_tight_and_wraps():
+    rng = np.random.default_rng(3)
+    u = np.concatenate([rng.random((10_000, 2)) * (1 - 1e-12) + 1e-12,
+                        [[0.5, 0.0], [1e-3, 0.5], [0.9, 1 - 2 ** -53]]])
+    err = validate.round_trip(polar_forward, polar_inverse, u)
+    assert err.shape == (len(u),)
+    assert np.isfinite(err).all() and err.max() < 1e-13
+    # an azimuth returned in (-1/2, 1/2] is a full unit off for u1 > 1/2, unless periodic
+    signed = lambda x: polar_inverse(x, signed=True)
+    plain = validate.round_trip(polar_forward, signed, u)
+    assert np.isfinite(plain).all() and (plain[u[:, 1] > 0.5 + 1e-9] > 0.99).all()
+    wrapped = validate.round_trip(polar_forward, signed, u, periodic=(1,))
+    assert np.isfinite(wrapped).all() and wrapped.max() < 1e-13
+
+
+def test_round_trip_periodic_distance_and_non_finite():
+    u = np.array([[0.3, 1e-13], [0.3, 0.25], [0.3, 0.5]])
+    back = np.array([[0.3, 1.0 - 1e-13], [0.3, 0.75], [np.nan, 0.5]])
+    err = validate.round_trip(lambda v: v, lambda p: back, u, periodic=[1])
+    assert err[0] == pytest.approx(2e-13, rel=1e-3)
+    assert err[1] == pytest.approx(0.5)
+    assert err[2] == np.inf
+    with pytest.raises(ValueError, match="shape"):
+        validate.round_trip(lambda v: v, lambda p: p[:, :1], u)
+    with pytest.raises(ValueError, match="periodic"):
+        validate.round_trip(lambda v: v, lambda p: p, u, periodic=(2,))
+
+
+# --------------------------------------------------------------------------- picture
+
+def test_plot_chi2_writes_png(tmp_path):
+    pytest.importorskip("matplotlib")
+    for sampler, pdf, domain in ((sphere_sampler, cosine_pdf((0, 0, 1)), Domain.hemisphere()),
+                                 (interval_sampler, interval_pdf, Domain.interval()),
+                                 (disk_sampler, disk_pdf, Domain.disk())):
+        result = validate.chi2_test(sampler, pdf, domain, n_samples=20_000, res=9)
+        path = tmp_path / f"{domain.kind}.png"
+        validate.plot_chi2(result, path)
+        assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_plot_chi2_without_matplotlib_says_so(tmp_path):
+    try:
+        import matplotlib  # noqa: F401
+    except ImportError:
+        pass
+    else:
+        pytest.skip("matplotlib is installed")
+    result = validate.chi2_test(square_sampler, square_pdf, Domain.square(), n_samples=100,
+                                res=3)
+    with pytest.raises(ImportError, match="matplotlib"):
+        validate.plot_chi2(result, tmp_path / "x.png")
