@@ -18,7 +18,8 @@ Chi-square goodness of fit (:func:`chi2_test`)
     cell is ``n_samples`` times the integral of the pdf over the cell, computed by adaptive
     cubature (below), and is *not* renormalised to the sample count, so a pdf with the
     wrong normalisation is rejected. Cells expecting fewer than ``min_expected`` samples
-    are pooled (Cochran's rule [3]) and Pearson's statistic is referred to the
+    are pooled (Cochran's rule [3]; unlike [1], a last pool still short of it is merged
+    rather than dropped, so every sample counts) and Pearson's statistic is referred to the
     chi-square distribution with (number of bins - 1) degrees of freedom [2]. Samples that
     are not finite, lie outside the domain, or fall in a cell that cannot receive any
     (expected count below 1e-9) are a hard failure, whatever the statistic. When several
@@ -26,20 +27,31 @@ Chi-square goodness of fit (:func:`chi2_test`)
     The design follows Mitsuba 3's ``ChiSquareTest`` [1].
 
 Adaptive cubature
-    A fixed quadrature rule falsely rejects correct warps wherever the pdf is not smooth
-    within a cell: at the rim of a disk or hemisphere, at the edge of a cone, and across
-    narrow lobes. Each cell is therefore integrated in a parameter space where its
-    Jacobian is simple ((x) for the interval, (x, y) for the square, (phi, t) for caps),
-    by a 7-point tensor Gauss-Legendre rule on a rectangle compared with the same rule on
-    the rectangle's two halves along each coordinate. The largest discrepancy estimates
-    the error; while the summed error of a cell exceeds its tolerance, the rectangles of
-    that cell whose error is at least the cell's mean are bisected across the coordinate
-    with the largest discrepancy (so a jump along a coordinate line, such as a cone edge
-    in t, costs one rectangle per level, not a row of them). All cells advance together,
-    one vectorised pdf call per level. The tolerance is an absolute error of
+    A fixed quadrature rule (such as the trapezoid rule of [1]) falsely rejects correct
+    warps wherever the pdf is not smooth within a cell: at the rim of a disk or hemisphere,
+    at the edge of a cone, and across narrow lobes. Each cell is therefore integrated in a
+    parameter space where its Jacobian is simple ((x) for the interval, (x, y) for the
+    square, (phi, t) for caps), by a 7-point tensor Gauss-Lobatto rule on a rectangle
+    compared with the same rule on the rectangle's two halves along each coordinate. Lobatto
+    rather than Gauss-Legendre nodes, because they include the ends of the range [7]: with
+    interior nodes only, a jump lying within about 1% of a rectangle's side (a cone edge,
+    say) is seen by none of the rules, which then agree and stop short, silently losing that
+    sliver; a Lobatto rule always sees both sides. Its end nodes are pulled 1e-9 of the
+    width inside, so the pdf is never evaluated exactly on a cell boundary (where an open or
+    closed support edge, or an integrable singularity at a pole, would make the value
+    arbitrary or infinite); this perturbs the rule by about 1e-10 relative. Three times the
+    largest discrepancy of a rectangle estimates its error (for a jump the finer rule's
+    error is a random fraction of the discrepancy, up to about 2.6 times it); while the
+    summed error of a cell exceeds its tolerance, the rectangles of that cell whose error is
+    at least the cell's mean are bisected across the coordinate with the largest discrepancy
+    (so a jump along a coordinate line, such as a cone edge in t, costs one rectangle per
+    level, not a row of them). All cells advance together, one vectorised pdf call per level
+    (split in chunks of 2**20 points). The tolerance is an absolute error of
     ``max(1e-3, 1e-7 * expected)`` in each expected *count*. Refinement stops at 40
     bisections of one rectangle or 3e7 pdf evaluations; the result says so when that
-    happens. Two substitutions make the known non-smooth places smooth:
+    happens. Like any adaptive quadrature it can still miss a feature narrower than the
+    node spacing that none of the rules touches; :func:`pdf_integral` accepts ``breaks``
+    for that, and two substitutions make the usual non-smooth places smooth:
 
     * disk cells crossing the rim are integrated over the cell's intersection with the
       disk, ``y = y_lo(x) + s (y_hi(x) - y_lo(x))`` with the bounds clipped by the rim and
@@ -61,8 +73,9 @@ Round trips (:func:`round_trip`)
 
 References
 ----------
-.. [1] W. Jakob, S. Speierer, N. Roussel, D. Vicini et al., Mitsuba 3 renderer (2022),
-   ``mitsuba/python/chi2.py`` (``ChiSquareTest``) and ``mitsuba::math::chi2``.
+.. [1] W. Jakob, S. Speierer, N. Roussel, D. Vicini et al., Mitsuba 3 renderer (2022):
+   ``mitsuba.chi2.ChiSquareTest`` (``src/python/python/chi2.py``) and the pooling in
+   ``mitsuba::math::chi2`` (``include/mitsuba/core/math.h``).
 .. [2] W. H. Press, S. A. Teukolsky, W. T. Vetterling, B. P. Flannery, *Numerical
    Recipes: The Art of Scientific Computing*, 3rd ed., Cambridge University Press (2007),
    section 14.3, "Are Two Distributions Different?" (Pearson's chi-square).
@@ -74,6 +87,8 @@ References
    "Building an Orthonormal Basis, Revisited", *JCGT* 6(1), 1-8 (2017).
 .. [6] J. Berntsen, T. O. Espelid, A. Genz, "An adaptive algorithm for the approximate
    calculation of multiple integrals", *ACM TOMS* 17(4), 437-451 (1991).
+.. [7] W. Gander, W. Gautschi, "Adaptive quadrature - revisited", *BIT Numerical
+   Mathematics* 40(1), 84-101 (2000).
 """
 from __future__ import annotations
 
@@ -96,11 +111,14 @@ __all__ = [
 ]
 
 _TWO_PI = 2.0 * math.pi
-_GL_ORDER = 7  # points per coordinate of the Gauss-Legendre rule
+_RULE_ORDER = 7  # points per coordinate of the Gauss-Lobatto rule
+_END_INSET = 1e-9  # its end nodes sit this fraction of the width inside the rectangle
+_ERROR_SAFETY = 3.0  # error estimate = this times |rule - rule on halves| (see _cubature)
 _MAX_DEPTH = 40  # bisections of one rectangle (each halves one coordinate)
 _MAX_EVALS = 30_000_000  # pdf evaluations spent on refinement before it stops
 _CHUNK_POINTS = 1 << 20  # at most this many points in one pdf call
 _T_MIN = 1e-30  # start of the logarithmic t-range of cap cells about the axis
+_T_BELOW_ANTIPODE = float(np.nextafter(2.0, 0.0))  # largest t at which the pdf is evaluated
 _ZERO_COUNT = 1e-9  # a cell expecting fewer samples than this is treated as impossible
 _DISK_SLACK = 1e-6  # disk samples may have x^2 + y^2 <= 1 + _DISK_SLACK
 _NORM_SLACK = 1e-4  # directions may have | |w| - 1 | <= _NORM_SLACK
@@ -283,8 +301,12 @@ def _frame(axis):
 
 
 def _directions(phi, t, frame):
-    """World unit vectors at azimuth ``phi`` and ``t = 1 - cos(theta)`` in ``frame``."""
-    t = np.clip(t, 0.0, 2.0)
+    """World unit vectors at azimuth ``phi`` and ``t = 1 - cos(theta)`` in ``frame``.
+
+    ``t`` is clamped to [0, 2 - ulp]: the antipode itself is never produced, so a density
+    with an integrable singularity there (1 / sin(theta), say) stays finite at every node.
+    """
+    t = np.clip(t, 0.0, _T_BELOW_ANTIPODE)
     sin_theta = np.sqrt(t * (2.0 - t))
     b1, b2, n = frame
     return ((sin_theta * np.cos(phi))[:, None] * b1 + (sin_theta * np.sin(phi))[:, None] * b2
@@ -320,12 +342,23 @@ def _checked_pdf(pdf):
     return density
 
 
+def _lobatto(order):
+    """Gauss-Lobatto nodes and weights on [0, 1], the end nodes pulled in by _END_INSET."""
+    legendre = np.polynomial.legendre
+    top = np.zeros(order)
+    top[-1] = 1.0  # P_{order-1}
+    roots = np.sort(np.concatenate([[-1.0, 1.0], legendre.legroots(legendre.legder(top))]))
+    weights = 2.0 / (order * (order - 1) * legendre.legval(roots, top) ** 2)
+    nodes = (roots + 1.0) / 2.0
+    nodes[0], nodes[-1] = _END_INSET, 1.0 - _END_INSET
+    return nodes, weights / 2.0
+
+
 class _Rule:
-    """Tensor Gauss-Legendre rule applied to batches of rectangles, counting evaluations."""
+    """Tensor Gauss-Lobatto rule applied to batches of rectangles, counting evaluations."""
 
     def __init__(self, integrand, dim):
-        x, w = np.polynomial.legendre.leggauss(_GL_ORDER)
-        x, w = (x + 1.0) / 2.0, w / 2.0
+        x, w = _lobatto(_RULE_ORDER)
         if dim == 1:
             self.nodes, self.weights = x[:, None], w
         else:
@@ -341,11 +374,14 @@ class _Rule:
         """Rule values on the rectangles [lo, hi] (shape (m, dim)) of the given pieces."""
         k = len(self.weights)
         size = hi - lo
+        inner_lo, inner_hi = np.nextafter(lo, hi), np.nextafter(hi, lo)
         out = np.empty(len(lo))
         step = max(1, _CHUNK_POINTS // k)
         for start in range(0, len(lo), step):
             part = slice(start, start + step)
             points = lo[part, None, :] + size[part, None, :] * self.nodes
+            # strictly inside, even where the end nodes' inset is below one ulp
+            points = np.clip(points, inner_lo[part, None, :], inner_hi[part, None, :])
             values = self.integrand(points.reshape(-1, self.dim), np.repeat(piece[part], k))
             out[part] = (values.reshape(-1, k) @ self.weights) * np.prod(size[part], axis=1)
         self.evals += len(lo) * k
@@ -398,8 +434,11 @@ def _cubature(integrand, lo, hi, owner, n_owner, tolerance):
     Returns
     -------
     value, error : (n_owner,) float arrays
-        The integrals (sums of the finer, half-rectangle estimates) and the summed
-        discrepancy estimates of their errors.
+        The integrals (sums of the finer, half-rectangle estimates) and their error
+        estimates: the summed discrepancies ``|rule - rule on halves|`` times
+        ``_ERROR_SAFETY``. For smooth integrands the finer estimate's error is far below
+        the discrepancy; for a jump inside a rectangle it is a random fraction of it, up to
+        about 2.6 times (measured over jump positions), hence the factor 3.
     converged : (n_owner,) bool array
         False where the depth or evaluation limit stopped refinement before the tolerance.
     """
@@ -418,21 +457,23 @@ def _cubature(integrand, lo, hi, owner, n_owner, tolerance):
         rows = np.arange(len(whole))
         deviation = np.abs(halves.sum(axis=2) - whole[:, None])
         axis = np.argmax(deviation, axis=1)
-        err = deviation[rows, axis]
+        err = _ERROR_SAFETY * deviation[rows, axis]
         best = halves[rows, axis].sum(axis=1)
         own = owner[piece]
         cell_err = np.bincount(own, err, n_owner)
-        unfinished = cell_err > tolerance(np.bincount(own, best, n_owner))
+        cell_tol = tolerance(np.bincount(own, best, n_owner))
+        unfinished = cell_err > cell_tol
         splittable = unfinished[own] & (depth < _MAX_DEPTH) & (err > 0.0)
         n_split = np.bincount(own[splittable], minlength=n_owner)
         err_split = np.bincount(own[splittable], err[splittable], n_owner)
-        chosen = np.flatnonzero(splittable & (err * n_split[own] >= err_split[own]))
         budget = (_MAX_EVALS + initial_evals - rule.evals) // rule.split_cost
-        stuck = unfinished & (n_split == 0)
         if budget <= 0:
-            stuck, chosen = unfinished, chosen[:0]
-        elif len(chosen) > budget:
-            chosen = chosen[np.argsort(err[chosen])[::-1][:budget]]
+            stuck = unfinished
+        else:  # the error of rectangles at the depth limit alone exceeds the tolerance
+            stuck = unfinished & ((n_split == 0) | (cell_err - err_split > cell_tol))
+        chosen = np.flatnonzero(splittable & ~stuck[own] & (err * n_split[own] >= err_split[own]))
+        if len(chosen) > budget:
+            chosen = chosen[np.argsort(err[chosen])[::-1][:max(budget, 0)]]
         converged[stuck] = False
         retire = ~unfinished[own] | stuck[own]
         value += np.bincount(own[retire], best[retire], n_owner)
@@ -484,6 +525,7 @@ class _CapPieces:
 
     def from_start(self, phi0, phi1, a, b, owner, tau_min):
         """[phi0, phi1] x [a, b] as t = a + exp(v): a sliver [a, a + tau_min] linear, then log."""
+        tau_min = min(tau_min, (b - a) / 2.0)
         self.linear(phi0, phi1, a, a + tau_min, owner)
         self.logarithmic(phi0, phi1, math.log(tau_min), math.log(b - a), owner, a)
 
@@ -605,7 +647,6 @@ def _cell_probabilities(density, domain, res, tolerance):
     return (value, ok) if domain.t_max < 2.0 else (value[:n_grid], ok[:n_grid])
 
 
-
 # --------------------------------------------------------------------------- chi-square
 
 @dataclass(frozen=True, eq=False)
@@ -691,7 +732,8 @@ def _draw(sampler, domain, n, seed):
         raise ValueError(f"sampler returned an array of shape {points.shape}; expected "
                          f"({n}, {domain.dim}) for {n} points of {domain!r}")
     if points.dtype.kind not in "fiu":
-        raise ValueError(f"sampler returned an array of dtype {points.dtype}; expected real numbers")
+        raise ValueError(f"sampler returned an array of dtype {points.dtype}; "
+                         "expected real numbers")
     return points.astype(np.float64, copy=False)
 
 
@@ -717,10 +759,7 @@ def _bin(points, domain, res):
         if domain.t_max < 2.0:
             flat = np.where(t > domain.t_max, n_phi * n_t, flat)
         return flat, int((~finite).sum()), int((~inside).sum())
-    if kind == "interval":
-        flat = cell[:, 0]
-    else:
-        flat = cell[:, 1] * res[0] + cell[:, 0]
+    flat = cell[:, 0] if kind == "interval" else cell[:, 1] * res[0] + cell[:, 0]
     return flat, int((~finite).sum()), int((~inside).sum())
 
 
@@ -950,7 +989,8 @@ def pdf_integral(pdf, domain, *, rtol=1e-6, t_min=1e-30, breaks=()):
         hi = np.stack([edges[1:], np.full(len(edges) - 1, _TWO_PI)], axis=1)
         value, error, ok = _cubature(polar, lo, hi, np.zeros(len(lo), np.intp), 1, tolerance)
     else:
-        t_cuts = sorted(set(cuts) | {1.0} | ({domain.t_max} if domain.t_max < 2.0 else set()))
+        rim_and_cap = {1.0} | ({domain.t_max} if t_min < domain.t_max < 2.0 else set())
+        t_cuts = sorted(set(cuts) | rim_and_cap)
         ends = [t_min] + t_cuts + [2.0]
         pieces = _CapPieces()
         pieces.linear(0.0, _TWO_PI, 0.0, t_min, 0)
@@ -988,8 +1028,8 @@ def round_trip(forward, inverse, u, *, periodic=()):
         trip gave a non-finite value.
     """
     u = np.asarray(u, dtype=np.float64)
-    if u.ndim != 2:
-        raise ValueError(f"u must be an (n, d) array, got shape {u.shape}")
+    if u.ndim != 2 or u.shape[1] == 0:
+        raise ValueError(f"u must be an (n, d) array with d >= 1, got shape {u.shape}")
     d = u.shape[1]
     periodic = [_as_int(k, "periodic index", -d) for k in periodic]
     if any(k >= d for k in periodic):
@@ -1003,7 +1043,7 @@ def round_trip(forward, inverse, u, *, periodic=()):
         for k in periodic:
             wrapped = np.mod(diff[:, k], 1.0)
             diff[:, k] = np.minimum(wrapped, 1.0 - wrapped)
-    error = diff.max(axis=1) if d else np.zeros(len(u))
+    error = diff.max(axis=1)
     error[~finite | ~np.isfinite(error)] = np.inf
     return error
 
@@ -1028,36 +1068,38 @@ def plot_chi2(result, path):
     with np.errstate(divide="ignore", invalid="ignore"):
         residual = np.where(expected > 0.0, (observed - expected) / np.sqrt(expected),
                             np.where(observed > 0.0, np.nan, 0.0))
-    kind = result.domain.kind if result.domain is not None else "square"
-    extent, labels = {
-        "interval": ((0.0, 1.0, 0.0, 1.0), ("x", "")),
-        "square": ((0.0, 1.0, 0.0, 1.0), ("x", "y")),
-        "disk": ((-1.0, 1.0, -1.0, 1.0), ("x", "y")),
-        "cap": ((0.0, _TWO_PI, 0.0, result.domain.t_max if kind == "cap" else 1.0),
-                ("phi", "t = 1 - cos(theta)")),
-    }[kind]
+    domain = result.domain
+    if domain is not None and domain.kind == "cap":
+        extent, labels = (0.0, _TWO_PI, 0.0, domain.t_max), ("phi", "t = 1 - cos(theta)")
+    elif domain is not None and domain.kind == "disk":
+        extent, labels = (-1.0, 1.0, -1.0, 1.0), ("x", "y")
+    else:
+        extent, labels = (0.0, 1.0, 0.0, 1.0), ("x", "y")
     fig = Figure(figsize=(15.0, 4.6), layout="constrained")
     axes = fig.subplots(1, 3)
-    limit = float(np.nanmax(np.abs(residual))) if np.isfinite(residual).any() else 1.0
-    panels = [("observed", observed, "viridis", None),
-              ("expected", expected, "viridis", None),
+    finite = np.isfinite(residual)
+    limit = max(float(np.abs(residual[finite]).max()) if finite.any() else 1.0, 1e-12)
+    top = max(float(observed.max()), float(expected.max()), 1.0)
+    panels = [("observed", observed, "viridis", (0.0, top)),  # one scale for both counts
+              ("expected", expected, "viridis", (0.0, top)),
               ("(obs - exp) / sqrt(exp)", residual,
-               colormaps["RdBu_r"].with_extremes(bad="lime"), max(limit, 1e-12))]
-    for ax, (title, table, cmap, sym) in zip(axes, panels):
+               colormaps["RdBu_r"].with_extremes(bad="lime"), (-limit, limit))]
+    for ax, (title, table, cmap, (low, high)) in zip(axes, panels):
         ax.set_title(title)
         ax.set_xlabel(labels[0])
         if table.shape[0] == 1:
-            centres = (np.arange(table.shape[1]) + 0.5) / table.shape[1]
-            ax.step(centres, table[0], where="mid", color="tab:red" if sym else "tab:blue")
-            if sym:
-                ax.axhline(0.0, color="grey", linewidth=0.8)
-                ax.plot(centres[np.isnan(table[0])], np.zeros(int(np.isnan(table[0]).sum())),
-                        "o", color="lime")
+            edges = np.linspace(0.0, 1.0, table.shape[1] + 1)
+            centres = (edges[:-1] + edges[1:]) / 2.0
+            ax.stairs(np.nan_to_num(table[0]), edges, color="tab:blue")
+            ax.axhline(0.0, color="grey", linewidth=0.8)
+            ax.set_ylim(1.05 * low, 1.05 * high)
+            stray = np.isnan(table[0])
+            ax.plot(centres[stray], np.zeros(int(stray.sum())), "o", color="lime")
             continue
         ax.set_ylabel(labels[1])
         image = ax.imshow(table, origin="lower", extent=extent, aspect="auto", cmap=cmap,
-                          interpolation="nearest",
-                          vmin=-sym if sym else None, vmax=sym if sym else None)
+                          interpolation="nearest", vmin=low, vmax=high)
         fig.colorbar(image, ax=ax)
-    fig.suptitle(str(result).splitlines()[0])
+    lines = str(result).splitlines()
+    fig.suptitle("\n".join(lines[:2] if "beyond t_max" in str(result) else lines[:1]))
     fig.savefig(path, dpi=100)
