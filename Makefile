@@ -22,7 +22,7 @@ SOURCES := $(ALL_MODULES:%=csrc/%.c) csrc/registry.c
 upper = $(shell echo $(1) | tr a-z A-Z)
 SELECT := -DMCW_SELECT_MODULES $(foreach m,$(MODULES),-DMCW_HAVE_$(call upper,$(m))=1)
 
-.PHONY: all test test-c test-headers test-select test-py report bench docs lib clean
+.PHONY: all test test-c test-headers test-select test-py report bench docs chi2-summary lib clean
 
 all: $(VENV)/.built
 
@@ -81,3 +81,6 @@ bench: $(VENV)/.built
 
 docs: $(VENV)/.built
 	$(PY) -m mcwarp._docs README.md
+
+chi2-summary: $(VENV)/.built
+	$(PY) tests/chi2_summary.py

@@ -624,13 +624,10 @@ def test_plot_chi2_writes_png(tmp_path):
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 
 
-def test_plot_chi2_without_matplotlib_says_so(tmp_path):
-    try:
-        import matplotlib  # noqa: F401
-    except ImportError:
-        pass
-    else:
-        pytest.skip("matplotlib is installed")
+def test_plot_chi2_without_matplotlib_says_so(tmp_path, monkeypatch):
+    # hide matplotlib whether or not it is installed (a None entry makes import fail)
+    for name in ("matplotlib", "matplotlib.pyplot", "matplotlib.colors"):
+        monkeypatch.setitem(sys.modules, name, None)
     result = validate.chi2_test(square_sampler, square_pdf, Domain.square(), n_samples=100,
                                 res=3)
     with pytest.raises(ImportError, match="matplotlib"):
