@@ -76,17 +76,17 @@ static const double bad_axis_d[3] = {0.0, 0.0, 0.0};
 
 /* One precision: per-entry test functions generated from the registry. */
 #define TEST_BODY                                                                            \
-    static const MCW_T *MCW_FN(test_axis_ptr)(void) {                                        \
-        static MCW_T a[3];                                                                   \
+    static const MCW_T *MCW_FN(axis_of)(const double *src, MCW_T *dst) {                     \
         int k;                                                                               \
-        for (k = 0; k < 3; ++k) a[k] = (MCW_T)test_axis_d[k];                                \
-        return a;                                                                            \
+        for (k = 0; k < 3; ++k) dst[k] = (MCW_T)src[k];                                      \
+        return dst;                                                                          \
+    }                                                                                        \
+    static MCW_T MCW_FN(test_axis_buf)[3], MCW_FN(bad_axis_buf)[3];                          \
+    static const MCW_T *MCW_FN(test_axis_ptr)(void) {                                        \
+        return MCW_FN(axis_of)(test_axis_d, MCW_FN(test_axis_buf));                          \
     }                                                                                        \
     static const MCW_T *MCW_FN(bad_axis_ptr)(void) {                                         \
-        static MCW_T a[3];                                                                   \
-        int k;                                                                               \
-        for (k = 0; k < 3; ++k) a[k] = (MCW_T)bad_axis_d[k];                                 \
-        return a;                                                                            \
+        return MCW_FN(axis_of)(bad_axis_d, MCW_FN(bad_axis_buf));                            \
     }                                                                                        \
     static MCW_VEC3 MCW_FN(test_axis_vec)(void) {                                            \
         const MCW_T *a = MCW_FN(test_axis_ptr)();                                            \
