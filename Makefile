@@ -15,7 +15,7 @@ CWARN := -std=c99 -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror
 
 # The modules a C build compiles (`make lib MODULES="disk cosine"`); headers are
 # header-only and need no module at all.
-ALL_MODULES := disk sphere cosine phong cone pointsets
+ALL_MODULES := $(filter-out registry,$(basename $(notdir $(wildcard csrc/*.c))))
 MODULES ?= $(ALL_MODULES)
 HEADERS := $(wildcard csrc/mcwarp/*.h csrc/mcwarp/impl/*.h csrc/mcwarp/impl/*.inl)
 SOURCES := $(ALL_MODULES:%=csrc/%.c) csrc/registry.c

@@ -18,7 +18,8 @@ True
 against run time.
 """
 from ._core import PARAMS, REGISTRY, Param, Warp, exported_functions
-from .pointsets import jittered_2d, latin_hypercube, sample_uniform_disk_rejection, stratified_1d
+from .pointsets import (halton, jittered_2d, latin_hypercube, sample_uniform_disk_rejection, sobol,
+                        stratified_1d)
 
 __version__ = "0.1.0"
 
@@ -32,6 +33,7 @@ def registry():
 
 __all__ = sorted(
     list(exported_functions())
-    + ["jittered_2d", "latin_hypercube", "sample_uniform_disk_rejection", "stratified_1d",
+    + ["halton", "jittered_2d", "latin_hypercube", "sample_uniform_disk_rejection", "sobol",
+       "stratified_1d",
        "registry", "Warp", "Param", "PARAMS", "__version__"]
 )

@@ -15,8 +15,8 @@ from cffi import FFI
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 CSRC = os.path.join(ROOT, "csrc")
-#: The compiled modules (csrc/<name>.c); the registry table is always built.
-MODULES = ("disk", "sphere", "cosine", "phong", "cone", "pointsets")
+#: Every C source of csrc/ (each module's kernels, and the registry table).
+SOURCES = sorted(n[:-2] for n in os.listdir(CSRC) if n.endswith(".c"))
 #: Pinned floating-point behaviour, shared with the Makefile's C builds.
 CFLAGS = ["-std=c99", "-O2", "-ffp-contract=off", "-fno-math-errno"]
 
@@ -38,7 +38,7 @@ ffibuilder.cdef(_preprocess(os.path.join(CSRC, "mcwarp", "impl", "protos.h")))
 ffibuilder.set_source(
     "mcwarp._mcwarp",
     '#include "mcwarp/batch.h"\n',
-    sources=[_source(m) for m in MODULES + ("registry",)],
+    sources=[_source(m) for m in SOURCES],
     include_dirs=[CSRC],
     extra_compile_args=CFLAGS,
     libraries=["m"],

@@ -107,3 +107,48 @@ def sample_uniform_disk_rejection(n, *, rng=None, dtype=np.float64):
     if status != lib.MCW_OK:
         raise ValueError(f"sample_uniform_disk_rejection: C generator returned status {status}")
     return out, int(count[0])
+
+
+def _qmc(kind, n, d, scramble, rng, skip, dtype, max_dims):
+    fname = kind
+    n = index(n, "n", fname)
+    d = index(d, "d", fname, minimum=1)
+    skip = index(skip, "skip", fname)
+    if d > max_dims:
+        raise ValueError(f"{fname}: d must be <= {max_dims}, got {d}")
+    if kind == "sobol" and skip + n > 2**32:
+        raise ValueError(f"{fname}: skip + n must be <= 2**32, got {skip + n}")
+    dt, tag, ctype = _dtype(dtype, fname)
+    seed = int(np.random.default_rng(rng).integers(0, 2**32, dtype=np.uint64)) if scramble else 0
+    out = np.empty((n, d), dtype=dt)
+    return _call(fname, getattr(lib, f"mcw_{kind}_{tag}_n"), ctype, out, n, d, skip, seed,
+                 int(bool(scramble)))
+
+
+def sobol(n, d, *, scramble=True, rng=None, skip=0, dtype=np.float64):
+    """Points ``skip .. skip + n - 1`` of the d-dimensional Sobol sequence, ``(n, d)`` in [0, 1).
+
+    Joe & Kuo's direction numbers (``new-joe-kuo-6.21201``), natural order (point i is
+    the XOR of the direction numbers of i's set bits; scipy's ``qmc.Sobol`` uses Gray-code
+    order, so its point i is this point ``i ^ (i >> 1)``), d <= 64.  With
+    ``scramble=True`` (the default) the points are Owen-scrambled by hashing (Burley
+    2020): the scramble seed is drawn from ``rng`` (a Generator, a seed, or None), and
+    point i of a seed is a pure function of (i, seed), so ``sobol(n, d, rng=s, skip=k)``
+    equals rows ``k:`` of ``sobol(n + k, d, rng=s)``.  Use n a power of two, and skip a
+    multiple of it, to keep the net property.  C: ``mcw_sobol_f32`` / ``_f64``
+    (``mcwarp/sobol.h``) and ``mcw_sobol_f32_n`` / ``_f64_n``.
+    """
+    return _qmc("sobol", n, d, scramble, rng, skip, dtype, int(lib.MCW_SOBOL_DIMENSIONS))
+
+
+def halton(n, d, *, scramble=True, rng=None, skip=0, dtype=np.float64):
+    """Points ``skip .. skip + n - 1`` of the d-dimensional Halton sequence, ``(n, d)`` in [0, 1).
+
+    Coordinate j is the radical inverse of i in the j-th prime (2, 3, 5, ...), d <= 64;
+    point 0 is the origin unless scrambled.  ``scramble=True`` applies a nested random
+    digit scramble (each digit shifted by a hash of the seed, the dimension and the
+    lower digits, down to double precision), seeded from ``rng``; counter-based like
+    :func:`sobol`.  C: ``mcw_halton_f32`` / ``_f64`` (``mcwarp/halton.h``) and
+    ``mcw_halton_f32_n`` / ``_f64_n``.
+    """
+    return _qmc("halton", n, d, scramble, rng, skip, dtype, int(lib.MCW_HALTON_DIMENSIONS))

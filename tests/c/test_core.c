@@ -16,9 +16,11 @@
 #include "mcwarp/cosine.h"
 #include "mcwarp/disk.h"
 #include "mcwarp/frame.h"
+#include "mcwarp/halton.h"
 #include "mcwarp/pcg32.h"
 #include "mcwarp/phong.h"
 #include "mcwarp/pointsets.h"
+#include "mcwarp/sobol.h"
 #include "mcwarp/sphere.h"
 
 static int passed, failed;
@@ -335,6 +337,32 @@ static void test_frame(void) {
     check(ok, "orthonormal about +z, -z, near -z and oblique", "frame");
 }
 
+/* Sobol and Halton: batch == scalar, in [0, 1), unscrambled Sobol's first points. */
+static void test_lowdiscrepancy(void) {
+    enum { N = 257, D = 5 };
+    static double s64[N * D], h64[N * D];
+    static float s32[N * D];
+    int i, j, same = 1, inside = 1;
+    check(mcw_sobol_f64_n(N, D, 3u, 77u, 1, s64) == MCW_OK, "status", "sobol");
+    check(mcw_sobol_f32_n(N, D, 3u, 77u, 1, s32) == MCW_OK, "status", "sobol");
+    check(mcw_halton_f64_n(N, D, 3u, 77u, 1, h64) == MCW_OK, "status", "halton");
+    for (i = 0; i < N; ++i)
+        for (j = 0; j < D; ++j) {
+            same &= s64[i * D + j] == mcw_sobol_f64((uint32_t)(3 + i), (unsigned)j, 77u, 1);
+            same &= s32[i * D + j] == mcw_sobol_f32((uint32_t)(3 + i), (unsigned)j, 77u, 1);
+            same &= h64[i * D + j] == mcw_halton_f64((uint64_t)(3 + i), (unsigned)j, 77u, 1);
+            inside &= s64[i * D + j] >= 0 && s64[i * D + j] < 1 && s32[i * D + j] < 1.0f &&
+                      h64[i * D + j] >= 0 && h64[i * D + j] < 1;
+        }
+    check(same, "batch == scalar", "sobol/halton");
+    check(inside, "in [0, 1)", "sobol/halton");
+    check(mcw_sobol_f64(1u, 0u, 0u, 0) == 0.5 && mcw_sobol_f64(3u, 1u, 0u, 0) == 0.25,
+          "unscrambled points", "sobol");
+    check(mcw_halton_f64(1u, 1u, 0u, 0) == 1.0 / 3.0, "unscrambled points", "halton");
+    check(mcw_sobol_f64_n(1, 65, 0u, 0u, 0, s64) == MCW_ERR_SIZE, "d > 64 rejected", "sobol");
+    check(mcw_sobol_f64_n(2, 1, 0xffffffffu, 0u, 0, s64) == MCW_ERR_SIZE, "index >= 2^32 rejected", "sobol");
+}
+
 int main(void) {
     make_inputs();
     MCW_REGISTRY(RUN_ENTRY)
@@ -342,6 +370,7 @@ int main(void) {
     test_pointsets();
     test_rejection();
     test_frame();
+    test_lowdiscrepancy();
     check(mcw_registry_size() > 0 && mcw_registry_get(mcw_registry_size()) == NULL,
           "registry table size and bounds", "registry");
     printf("%d passed, %d failed\n", passed, failed);

@@ -54,7 +54,11 @@
     int MCW_FN_N(mcw_jittered_2d)(size_t nx, size_t ny, mcw_pcg32 *rng, int jitter,          \
                                   MCW_T *out);                                               \
     int MCW_FN_N(mcw_latin_hypercube)(size_t n, size_t d, mcw_pcg32 *rng, int jitter,        \
-                                      MCW_T *out);
+                                      MCW_T *out);                                           \
+    int MCW_FN_N(mcw_sobol)(size_t n, size_t d, uint64_t skip, uint32_t seed, int scramble,  \
+                            MCW_T *out);                                                     \
+    int MCW_FN_N(mcw_halton)(size_t n, size_t d, uint64_t skip, uint32_t seed, int scramble, \
+                             MCW_T *out);
 
 /* Kernel bodies: check parameters (converting each to a local name_v), then pointers,
  * then loop over the points calling the scalar inline function. */

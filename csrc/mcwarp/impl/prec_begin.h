@@ -10,6 +10,8 @@
  *   MCW_SQRT, MCW_EXP, ...  the libm functions of this precision
  *   MCW_EPS           machine epsilon (2^-23 / 2^-52)
  *   MCW_ONE_MINUS_EPS the largest value below 1 (1 - 2^-24 / 1 - 2^-53)
+ *   MCW_U32_BITS/SCALE  how many top bits of a 32-bit integer a unit-interval value
+ *                     keeps (24 / 32) and their weight, so k 2^-bits < 1 exactly
  *   MCW_SQRT_MIN      sqrt of the smallest normal number (2^-63 / 2^-511): the
  *                     smallest z a rim sample is nudged to, chosen so that z, z^2 and
  *                     z/pi stay normal numbers (a flush-to-zero FPU keeps pdf > 0)
@@ -42,6 +44,8 @@
 #define MCW_EPS 0x1p-23f
 #define MCW_ONE_MINUS_EPS 0x1.fffffep-1f
 #define MCW_SQRT_MIN 0x1p-63f
+#define MCW_U32_BITS 24
+#define MCW_U32_SCALE 0x1p-24f
 #elif MCW_PREC == 64
 #define MCW_T double
 #define MCW_FN(name) name##_f64
@@ -63,6 +67,8 @@
 #define MCW_EPS 0x1p-52
 #define MCW_ONE_MINUS_EPS 0x1.fffffffffffffp-1
 #define MCW_SQRT_MIN 0x1p-511
+#define MCW_U32_BITS 32
+#define MCW_U32_SCALE 0x1p-32
 #else
 #error "MCW_PREC must be 32 or 64"
 #endif

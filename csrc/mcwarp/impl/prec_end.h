@@ -29,3 +29,5 @@
 #undef MCW_INV_4PI
 #undef MCW_SUPPORT_SLACK
 #undef MCW_NAN
+#undef MCW_U32_BITS
+#undef MCW_U32_SCALE

@@ -8,6 +8,10 @@
 #include "mcwarp/impl/pcg32_type.h"
 #include "mcwarp/registry.h"
 #include "mcwarp/impl/batch_macros.h"
+#include "mcwarp/impl/limits.h"
+
+/** The table sizes, visible to bindings. */
+enum mcw_limits { MCW_SOBOL_DIMENSIONS = MCW_SOBOL_MAX_DIMS, MCW_HALTON_DIMENSIONS = MCW_HALTON_MAX_DIMS };
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
