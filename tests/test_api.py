@@ -155,3 +155,26 @@ def test_gil_free_calls_are_thread_safe():
         results = list(ex.map(lambda _: mcwarp.square_to_phong_lobe(u, 100.0), range(4)))
     for r in results:
         np.testing.assert_array_equal(r, ref)
+
+
+@pytest.mark.parametrize("axis", [(0, 0, 1), (0, 0, -1), (1e-8, 0, -1), (0.36, 0.48, 0.8), (1, 0, 0)])
+@pytest.mark.parametrize("dtype", [np.float32, np.float64])
+def test_frame_rotations_are_orthonormal_and_inverse(axis, dtype):
+    v = np.eye(3, dtype=dtype)
+    basis = mcwarp.frame_to_world(v, axis)
+    assert basis.dtype == dtype and np.all(np.isfinite(basis))
+    eps = np.finfo(dtype).eps
+    np.testing.assert_allclose(basis.astype(np.float64) @ basis.T.astype(np.float64), np.eye(3), atol=8 * eps)
+    a = np.asarray(axis, np.float64) / np.linalg.norm(axis)
+    np.testing.assert_allclose(basis[2], a, atol=4 * eps)
+    x = np.random.default_rng(4).normal(size=(100, 3)).astype(dtype)
+    back = mcwarp.frame_to_local(mcwarp.frame_to_world(x, axis), axis)
+    assert np.all(np.isfinite(back))
+    np.testing.assert_allclose(back, x, atol=32 * eps * np.abs(x).max())
+
+
+def test_frame_argument_errors():
+    with pytest.raises(ValueError, match="axis must be three finite numbers"):
+        mcwarp.frame_to_world(np.ones((2, 3)), (0, 0, 0))
+    with pytest.raises(ValueError, match=r"v must have shape \(\.\.\., 3\)"):
+        mcwarp.frame_to_world(np.ones((2, 2)), (0, 0, 1))

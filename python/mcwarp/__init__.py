@@ -18,6 +18,7 @@ True
 against run time.
 """
 from ._core import PARAMS, REGISTRY, Param, Warp, exported_functions
+from .frame import frame_to_local, frame_to_world
 from .pointsets import (halton, jittered_2d, latin_hypercube, sample_uniform_disk_rejection, sobol,
                         stratified_1d)
 
@@ -33,7 +34,7 @@ def registry():
 
 __all__ = sorted(
     list(exported_functions())
-    + ["halton", "jittered_2d", "latin_hypercube", "sample_uniform_disk_rejection", "sobol",
+    + ["frame_to_local", "frame_to_world", "halton", "jittered_2d", "latin_hypercube", "sample_uniform_disk_rejection", "sobol",
        "stratified_1d",
        "registry", "Warp", "Param", "PARAMS", "__version__"]
 )

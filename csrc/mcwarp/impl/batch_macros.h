@@ -58,7 +58,9 @@
     int MCW_FN_N(mcw_sobol)(size_t n, size_t d, uint64_t skip, uint32_t seed, int scramble,  \
                             MCW_T *out);                                                     \
     int MCW_FN_N(mcw_halton)(size_t n, size_t d, uint64_t skip, uint32_t seed, int scramble, \
-                             MCW_T *out);
+                             MCW_T *out);                                                    \
+    int MCW_FN_N(mcw_frame_to_world)(size_t n, const MCW_T *in, const MCW_T *axis, MCW_T *out); \
+    int MCW_FN_N(mcw_frame_to_local)(size_t n, const MCW_T *in, const MCW_T *axis, MCW_T *out);
 
 /* Kernel bodies: check parameters (converting each to a local name_v), then pointers,
  * then loop over the points calling the scalar inline function. */
