@@ -4,6 +4,24 @@
 #include "mcwarp/sobol.h"
 #include "mcwarp/batch.h"
 
+/* Consecutive points incrementally: from index i to i + 1 the bits 0..t flip, where t
+ * is the number of trailing ones of i, so x(i + 1) = x(i) ^ (V_0 ^ ... ^ V_t). */
+static void mcw__sobol_prefix_xor(unsigned dim, uint32_t prefix[32]) {
+    const uint32_t *v = mcw__sobol_matrix(dim);
+    uint32_t acc = 0;
+    int k;
+    for (k = 0; k < 32; ++k) prefix[k] = acc ^= v[k];
+}
+
+static unsigned mcw__trailing_ones(uint32_t i) {
+    unsigned t = 0;
+    while (i & 1u) {
+        i >>= 1;
+        ++t;
+    }
+    return t;
+}
+
 #define MCW__SOBOL_BATCH                                                                    \
     int MCW_FN_N(mcw_sobol)(size_t n, size_t d, uint64_t skip, uint32_t seed, int scramble,  \
                             MCW_T *out) {                                                    \
@@ -13,11 +31,15 @@
         if (d > MCW_SOBOL_MAX_DIMS || skip > 0xffffffffu || n > 0xffffffffu - skip + 1u)    \
             return MCW_ERR_SIZE;                                                            \
         for (j = 0; j < d; ++j) {                                                           \
+            uint32_t prefix[32];                                                            \
             uint32_t dim_seed = mcw_sobol_dim_seed(seed, (unsigned)j);                      \
-            for (i = 0; i < n; ++i) {                                                       \
-                uint32_t x = mcw_sobol_u32((uint32_t)(skip + i), (unsigned)j);              \
-                if (scramble) x = mcw_owen_scramble_u32(x, dim_seed);                        \
-                out[i * d + j] = MCW_FN(mcw__unit_from_u32)(x);                             \
+            uint32_t index = (uint32_t)skip;                                                \
+            uint32_t x = mcw_sobol_u32(index, (unsigned)j);                                 \
+            mcw__sobol_prefix_xor((unsigned)j, prefix);                                     \
+            for (i = 0; i < n; ++i, ++index) {                                              \
+                out[i * d + j] = MCW_FN(mcw__unit_from_u32)(                                \
+                    scramble ? mcw_owen_scramble_u32(x, dim_seed) : x);                     \
+                if (i + 1 < n) x ^= prefix[mcw__trailing_ones(index)];                      \
             }                                                                               \
         }                                                                                   \
         return MCW_OK;                                                                      \
