@@ -1,4 +1,13 @@
-"""The report's first version: its estimates are right and the zero-variance case is."""
+"""The report (quick mode): estimates are right, slopes match theory, the lecture's
+comparisons hold at equal time, and every output is written.
+
+The quick run is measured once for the module (about 20 s).  With fixed seeds the
+estimate at each N is deterministic; only the times vary between machines (and with
+them, on a slow machine, where the time budget stops a series), so the slope bands are
+wide and the equal-time comparisons below have margins of several times.
+"""
+import csv
+import json
 import math
 
 import numpy as np
@@ -6,38 +15,170 @@ import pytest
 
 from mcwarp import report
 
-ROWS = report.run(log2_max=14, seed=0)
+QUICK = report.QUICK
 
 
-def test_every_scene_and_estimator_ran_at_every_n():
-    for scene in report.SCENES:
-        for est in scene.estimators:
-            ns = [r.n for r in ROWS if r.scene == scene.name and r.estimator == est.name]
-            assert ns == [2**k for k in range(4, 15)]
+@pytest.fixture(scope="module")
+def results():
+    return report.run(**QUICK)
 
 
-@pytest.mark.parametrize("row", [r for r in ROWS if r.n >= 1024], ids=lambda r: f"{r.estimator}-{r.n}")
-def test_estimates_within_4_standard_errors(row):
-    # 4 sigma: a two-sided normal tail of 6e-5 per estimate, ~1e-3 over these 15 rows
-    assert np.isfinite(row.estimate) and np.isfinite(row.std_error)
-    assert row.seconds > 0
-    assert row.error <= 4 * row.std_error + 1e-12
+def rows_of(results, label, estimator):
+    return results.series(label)[estimator]
 
 
-def test_cosine_sampling_of_a_uniform_sky_has_zero_variance():
-    for r in ROWS:
-        if r.estimator == "cosine":
-            assert r.error < 1e-12 and r.std_error < 1e-12
+def test_every_series_is_long_enough_to_fit(results):
+    """At least 6 values of N per estimator (the time budget may stop a series early on a
+    slow machine; estimates at a given N do not depend on it), and >= 1e5 points for
+    tensor Simpson in d = 4."""
+    for p in results.problems:
+        for e in p.estimators:
+            assert len(rows_of(results, p.label, e.name)) >= 6 or not e.randomised, (p.label, e.name)
+    assert rows_of(results, "dimensions [ball d=4]", "tensor Simpson")[-1].n >= 1e5
 
 
-def test_uniform_sampling_error_falls_like_one_over_sqrt_n():
-    se = {r.n: r.std_error for r in ROWS if r.estimator == "uniform hemisphere"}
-    slope = np.polyfit(np.log(list(se)), np.log(list(se.values())), 1)[0]
-    assert -0.6 < slope < -0.4
+def test_every_randomised_mean_is_within_4_standard_errors(results):
+    """|mean of R = 32 runs - closed form| <= 4 standard errors of that mean, for every
+    randomised estimator at every N >= 1024, wherever the standard error is itself
+    reliable.  It is not where only a handful of samples find the integrand (a light of
+    1e-3 rad under uniform hemisphere sampling, whose runs are nearly all 0; a Phong lobe
+    of 1e3 under cosine sampling at small N): there the sample standard error is
+    dominated by the rare hits and underestimates the spread.  The rules below -- N >=
+    1024 (R N >= 32768 samples), a relative standard error <= 1/4, and not all R runs
+    equal (no sample hit at all) -- exclude exactly those rows.  The zero-variance case is
+    checked to rounding by the next test."""
+    checked = 0
+    for p in results.problems:
+        for e in p.estimators:
+            if not e.randomised:
+                continue
+            for r in rows_of(results, p.label, e.name):
+                assert np.isfinite(r.mean) and np.isfinite(r.std_error) and r.seconds > 0
+                if r.n < 1024 or r.std_error > 0.25 * abs(r.reference) or r.std_error == 0:
+                    continue
+                checked += 1
+                assert abs(r.mean - r.reference) <= 4 * r.std_error + 1e-12, (p.label, e.name, r)
+    assert checked > 300
 
 
-def test_command_line_prints_the_table(capsys):
-    assert report.main(["--quick", "--seed", "3"]) == 0
-    out = capsys.readouterr().out
-    assert "hit-or-miss" in out and "cosine" in out and "std error" in out
-    assert str(2**12) in out
+def test_zero_variance_case_is_at_rounding_level(results):
+    for r in rows_of(results, "uniform-sky", "cosine"):
+        assert r.rmse < 1e-12 and abs(r.mean - math.pi) < 1e-12
+
+
+SLOPE_BANDS = [
+    ("pi", "hit-or-miss", -0.5, 0.1),
+    ("pi", "jittered hit-or-miss", -0.75, 0.15),
+    ("pi", "trapezoid", -1.5, 0.1),
+    ("uniform-sky", "uniform hemisphere", -0.5, 0.1),
+    ("sky-sun", "cosine", -0.5, 0.1),
+    ("glossy [n=100]", "Phong", -0.5, 0.1),
+    ("area-light [half-angle 0.1]", "cone (solid angle)", -0.5, 0.1),
+    ("dimensions [smooth d=2]", "tensor Simpson", -2.0, 0.3),
+] + [(f"dimensions [{k} d={d}]", "plain MC", -0.5, 0.1) for k in ("smooth", "ball") for d in (1, 2, 4, 7)]
+
+
+@pytest.mark.parametrize("label, estimator, theory, band", SLOPE_BANDS, ids=lambda v: str(v))
+def test_fitted_slope_is_in_a_band_around_theory(results, label, estimator, theory, band):
+    f = results.fit(label, estimator)
+    assert f.slope_n is not None and abs(f.slope_n - theory) <= band, f
+
+
+@pytest.mark.parametrize("d", [1, 2])
+def test_owen_sobol_on_the_smooth_integrand_is_steeper_than_minus_1_2(results, d):
+    f = results.fit(f"dimensions [smooth d={d}]", "Owen-Sobol")
+    assert f.slope_n < -1.2, f
+
+
+def at_equal_time(results, label, a, b):
+    """RMSEs of estimators a and b at the same time: the end of the shorter time range."""
+    ra, rb = rows_of(results, label, a), rows_of(results, label, b)
+    t = min(ra[-1].seconds, rb[-1].seconds)
+    ea, eb = report.rmse_at_time(ra, t), report.rmse_at_time(rb, t)
+    assert ea is not None and eb is not None
+    return ea, eb
+
+
+def test_simpson_beats_plain_mc_at_d_1(results):
+    simpson, mc = at_equal_time(results, "dimensions [smooth d=1]", "tensor Simpson", "plain MC")
+    assert simpson < mc / 100
+
+
+def test_scrambled_sobol_beats_simpson_at_d_7_on_the_smooth_integrand(results):
+    sobol, simpson = at_equal_time(results, "dimensions [smooth d=7]", "Owen-Sobol", "tensor Simpson")
+    assert sobol < simpson / 3
+
+
+@pytest.mark.parametrize("d", [4, 7])
+def test_plain_mc_beats_simpson_on_the_ball_at_d_4_and_up(results, d):
+    mc, simpson = at_equal_time(results, f"dimensions [ball d={d}]", "plain MC", "tensor Simpson")
+    assert mc < simpson / 1.5
+    assert rows_of(results, f"dimensions [ball d={d}]", "tensor Simpson")[-1].n >= (1e5 if d == 4 else 7e4)
+
+
+def test_importance_sampling_wins_where_the_lecture_says(results):
+    # p proportional to the lobe: Phong sampling beats cosine sampling by orders of magnitude
+    assert results.fit("glossy [n=1000]", "Phong").rmse < results.fit("glossy [n=1000]", "cosine").rmse / 100
+    # a small light: sampling its solid angle beats sampling the hemisphere
+    small = "area-light [half-angle 0.01]"
+    assert results.fit(small, "cone (solid angle)").rmse < results.fit(small, "uniform hemisphere").rmse / 100
+    # MIS of cosine + Phong: where the two strategies differ a lot it is much better than
+    # the worse one (it cannot match a near-perfect strategy alone: half its samples come
+    # from the other, Veach's additive (1/n_i - 1/N) mu^2 term), and the power heuristic
+    # beats the balance heuristic when one strategy dominates (Veach 1997, ch. 9)
+    for n in ("100", "1000", "10000"):
+        lab = f"glossy [n={n}]"
+        worst = max(results.fit(lab, "cosine").rmse, results.fit(lab, "Phong").rmse)
+        for h in ("MIS balance", "MIS power"):
+            assert results.fit(lab, h).rmse < worst / 10
+        assert results.fit(lab, "MIS power").rmse < results.fit(lab, "MIS balance").rmse
+
+
+def test_efficiency_and_speedup_are_reported(results):
+    for f in results.fits:
+        if f.rmse > report.RMSE_FLOOR:
+            assert f.efficiency is not None and f.efficiency > 0
+    f = results.fit("sky-sun", "jittered cosine")
+    assert f.speedup is not None and f.speedup > 1 and f.speedup_kind in ("measured", "extrapolated")
+    assert results.fit("sky-sun", "uniform hemisphere").speedup == 1.0
+
+
+def test_formats_and_files(results, tmp_path):
+    paths = report.write(results, str(tmp_path), pictures=False)
+    data = json.loads(open(paths["json"]).read())
+    assert len(data["rows"]) == len(results.rows) and len(data["fits"]) == len(results.fits)
+    with open(paths["csv"]) as fh:
+        assert len(list(csv.DictReader(fh))) == len(results.rows)
+    md = open(paths["md"]).read()
+    assert "| estimator |" in md and "## dimensions" in md and "slope/N" in md
+    table = report.format_table(results)
+    assert "Owen-Sobol" in table and "speed-up" in table
+
+
+def test_command_line_writes_pngs_and_prints_json(tmp_path, capsys):
+    out = tmp_path / "r"
+    assert report.main(["--scene", "uniform-sky", "--scene", "pi", "--quick", "--out", str(out),
+                        "--format", "json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["settings"]["scenes"] == ["pi", "uniform-sky"]
+    for name in ("pi.png", "uniform-sky.png", "summary.png", "report.md", "results.json", "results.csv"):
+        p = out / name
+        assert p.exists() and p.stat().st_size > 0
+    assert (out / "summary.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_runs_are_deterministic_for_a_seed():
+    a = report.run(["uniform-sky"], repeats=4, log2_max=8, seed=5)
+    b = report.run(["uniform-sky"], repeats=4, log2_max=8, seed=5)
+    assert [r.mean for r in a.rows] == [r.mean for r in b.rows]
+    c = report.run(["uniform-sky"], repeats=4, log2_max=8, seed=6)
+    assert [r.mean for r in a.rows] != [r.mean for r in c.rows]
+
+
+def test_bad_arguments_are_refused():
+    with pytest.raises(SystemExit):
+        report.main(["--scene", "nonsense"])
+    with pytest.raises(SystemExit):
+        report.main(["--repeats", "1"])
+    with pytest.raises(ValueError, match="unknown scene"):
+        report.problems(["nonsense"])
