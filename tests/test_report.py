@@ -75,6 +75,8 @@ SLOPE_BANDS = [
     ("glossy [n=100]", "Phong", -0.5, 0.1),
     ("area-light [half-angle 0.1]", "cone (solid angle)", -0.5, 0.1),
     ("dimensions [smooth d=2]", "tensor Simpson", -2.0, 0.3),
+    ("dimensions [smooth d=2]", "jittered grid", -1.0, 0.15),
+    ("dimensions [ball d=2]", "jittered grid", -0.75, 0.15),
 ] + [(f"dimensions [{k} d={d}]", "plain MC", -0.5, 0.1) for k in ("smooth", "ball") for d in (1, 2, 4, 7)]
 
 

@@ -22,7 +22,7 @@ Scenes (``--scene NAME``, repeatable; all by default):
                 lecture's motion-blurred soft shadows through a finite aperture), a smooth
                 product prod (pi/2) sin(pi x_i) (integral 1) and the indicator of a ball
                 of radius 0.45 (visibility); tensor Simpson, plain MC, Latin hypercube,
-                Owen-scrambled Sobol.
+                Owen-scrambled Sobol, and at d = 2 the jittered grid.
 ``uniform-sky`` irradiance under a uniform sky: uniform hemisphere vs cosine sampling
                 (zero variance: the lecture's "p proportional to f").
 ``sky-sun``     irradiance under a sky 1 + z plus a sun (a cap of half-angle 0.1 rad, 30
@@ -174,7 +174,7 @@ def _scene_dimensions():
                 theory = {"Simpson": -1.0 / d, "MC": -0.5, "LHS": -1.0 if d == 1 else -0.5,
                           "Sobol": -0.5 - 0.5 / d}
 
-            def make(f=f, d=d):
+            def make(f=f, d=d, kind=kind):
                 return (
                     Estimator("tensor Simpson", lambda n, rng: _tensor_rule(f, _odd_at_most(n, d), d),
                               theory["Simpson"], points=lambda n: _odd_at_most(n, d) ** d, randomised=False),
@@ -185,7 +185,10 @@ def _scene_dimensions():
                               theory["LHS"]),
                     Estimator("Owen-Sobol", lambda n, rng: float(np.mean(f(mcwarp.sobol(n, d, rng=rng)))),
                               theory["Sobol"]),
-                )
+                ) + ((  # the jittered grid is a 2-D point set: only where d = 2
+                    Estimator("jittered grid",
+                              lambda n, rng: float(np.mean(f(mcwarp.jittered_2d(*_jittered_shape(n), rng=rng)))),
+                              -1.0 if kind == "smooth" else -0.75),) if d == 2 else ())
             problems.append(Problem("dimensions", f"{kind} d={d}", reference, make()))
     return problems
 
@@ -758,8 +761,8 @@ def main(argv=None):
         epilog=f"scenes: {', '.join(SCENES)}")
     parser.add_argument("--scene", action="append", choices=list(SCENES), metavar="NAME",
                         help="a scene to run (repeatable; default: all)")
-    parser.add_argument("--budget", type=float, default=1.0,
-                        help="seconds one estimator may spend on one problem (default 1.0)")
+    parser.add_argument("--budget", type=float, default=2.0,
+                        help="seconds one estimator may spend on one problem (default 2.0)")
     parser.add_argument("--repeats", type=int, default=32, help="independent runs per N (default 32)")
     parser.add_argument("--seed", type=int, default=0, help="seed of all runs (default 0)")
     parser.add_argument("--max-log2", type=int, default=20, help="largest N = 2^this (default 20)")
