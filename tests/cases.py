@@ -20,11 +20,12 @@ AXES = {
 
 #: Values swept per parameter name, as (label, value).
 PARAM_VALUES = {
-    "exponent": [("n=0", 0.0), ("n=1", 1.0), ("n=10", 10.0), ("n=1e3", 1e3), ("n=1e6", 1e6)],
+    "exponent": [("n=0", 0.0), ("n=1", 1.0), ("n=10", 10.0), ("n=1e3", 1e3), ("n=1e6", 1e6),
+                 ("n=1e9", 1e9)],
     "axis": [("oblique", AXES["oblique"]), ("+z", AXES["+z"]), ("-z", AXES["-z"]),
              ("near-z", AXES["near-z"])],
     "half_angle": [("pi", math.pi), ("pi/2", math.pi / 2), ("0.3", 0.3), ("1e-2", 1e-2),
-                   ("1e-4", 1e-4)],
+                   ("1e-4", 1e-4), ("1e-5", 1e-5)],
 }
 #: For warps with several parameters the sweep is one parameter at a time, the
 #: others held at these defaults.

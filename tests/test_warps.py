@@ -82,11 +82,16 @@ def test_samples_are_finite_on_the_domain_with_positive_pdf(case, dtype):
 @pytest.mark.parametrize("dtype", DTYPES, ids=IDS.get)
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
 def test_pdf_integrates_to_one(case, dtype):
-    """To 1e-6 in float64; in float32 to 1e-4, as the float32 pdf of a sharp lobe about
-    an oblique axis is itself only good to ~1e-4 (its directions hold t = 1 - cos to
-    eps / theta), which also limits what the cubature can resolve."""
+    """To 1e-6 in float64; in float32 to 1e-4.  A float32 direction about an oblique axis
+    holds its angle to the axis only to about eps (an ulp of 1 per world component), so
+    the float32 pdf of a lobe of exponent n about such an axis carries a relative
+    rounding noise of about n theta eps = sqrt(2 n) eps (2.7e-3 at n = 1e9); that also
+    limits what the cubature can resolve, and the bound is widened to it there."""
     domain = domain_of(case)
     rtol, bound = (1e-7, 1e-6) if dtype is np.float64 else (1e-5, 1e-4)
+    if dtype is np.float32 and "axis" in case.kw and "exponent" in case.kw:
+        bound = max(bound, math.sqrt(2 * case.kw["exponent"]) * float(np.finfo(np.float32).eps))
+        rtol = bound / 10
     kw = {"breaks": [case.support_t]} if domain.kind == "cap" and case.support_t < 1 else {}
     value, err = validate.pdf_integral(pdf_of(case, dtype), domain, rtol=rtol, **kw)
     assert np.isfinite(value) and np.isfinite(err)
