@@ -26,6 +26,8 @@ PARAM_VALUES = {
              ("near-z", AXES["near-z"])],
     "half_angle": [("pi", math.pi), ("pi/2", math.pi / 2), ("0.3", 0.3), ("1e-2", 1e-2),
                    ("1e-4", 1e-4), ("1e-5", 1e-5)],
+    "one_minus_cos": [("t=2", 2.0), ("t=1", 1.0), ("t=0.05", 0.05), ("t=5e-11", 5e-11),
+                      ("t=1e-14", 1e-14)],
 }
 #: For warps with several parameters the sweep is one parameter at a time, the
 #: others held at these defaults.
@@ -65,6 +67,8 @@ class Case:
         """The support in t = 1 - cos(theta) about the axis: 2, 1 or the cone's t_max."""
         if "half_angle" in self.kw:
             return 2.0 * math.sin(0.5 * self.kw["half_angle"]) ** 2
+        if "one_minus_cos" in self.kw:
+            return self.kw["one_minus_cos"]
         if "exponent" in self.kw or self.warp.domain == "hemisphere":
             return 1.0
         return 2.0

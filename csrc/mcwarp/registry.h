@@ -27,13 +27,15 @@
 #define MCW_PARAMS(P)                                                                  \
     P(0, exponent, 1, "finite and >= 0 (0 gives the uniform hemisphere)")              \
     P(1, axis, 3, "three finite numbers, not all zero (normalised once per call)")    \
-    P(2, half_angle, 1, "in radians, 0 < half_angle <= pi")
+    P(2, half_angle, 1, "in radians, 0 < half_angle <= pi")                           \
+    P(3, one_minus_cos, 1, "1 - cos(half-angle), 0 < one_minus_cos <= 2")
 
 /* Parameter lists of the warps: PL(name, size) for each parameter, in order. */
 #define MCW_P_NONE(PL)
 #define MCW_P_EXPONENT(PL) PL(exponent, 1)
 #define MCW_P_EXPONENT_AXIS(PL) PL(exponent, 1) PL(axis, 3)
 #define MCW_P_HALF_ANGLE(PL) PL(half_angle, 1)
+#define MCW_P_ONE_MINUS_COS(PL) PL(one_minus_cos, 1)
 
 #define MCW_REGISTRY_DISK(X)                                                           \
     X(square_to_uniform_disk, disk, 2, 2, MCW_P_NONE, 1, uniform_disk_to_square, area,   \
@@ -63,7 +65,9 @@
 
 #define MCW_REGISTRY_CONE(X)                                                           \
     X(square_to_uniform_cone, cone, 2, 3, MCW_P_HALF_ANGLE, 1, uniform_cone_to_square,   \
-      solid_angle, sphere, "uniform direction in a cone (spherical cap) about +z")
+      solid_angle, sphere, "uniform direction in a cone (spherical cap) about +z")         \
+    X(square_to_uniform_cap, cone, 2, 3, MCW_P_ONE_MINUS_COS, 1, uniform_cap_to_square,   \
+      solid_angle, sphere, "uniform direction in the cap 1 - cos(theta) <= t_max about +z")
 
 /* The whole registry, module by module. */
 #define MCW_REGISTRY(X)                                                                \

@@ -71,8 +71,10 @@ static const double test_axis_d[3] = {0.36, 0.48, 0.8};
 static const double bad_axis_d[3] = {0.0, 0.0, 0.0};
 #define TEST_exponent 20.0
 #define TEST_half_angle 0.3
+#define TEST_one_minus_cos 0.05
 #define BAD_exponent (-1.0)
 #define BAD_half_angle 0.0
+#define BAD_one_minus_cos 2.5
 
 #define MCW__CATT(a, b) MCW__CAT_(a, b)
 

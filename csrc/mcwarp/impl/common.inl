@@ -40,6 +40,15 @@ static inline MCW_T MCW_FN(mcw__azimuth_to_unit)(MCW_T phi) {
     return MCW_FN(mcw__clamp_open)(u < 0 ? u + 1 : u);
 }
 
+/* The azimuth 2 pi u of a sample u in [0, 1], taken in (-pi, pi]: u - 1 is exact for
+ * u > 0.5 (Sterbenz), and 2 pi (u - 1) has half the rounding error of 2 pi u there, so
+ * near u = 1 the direction's small y component keeps its relative precision.  NaN
+ * propagates. */
+static inline MCW_T MCW_FN(mcw__azimuth)(MCW_T u) {
+    MCW_T v = MCW_FN(mcw__clamp01)(u);
+    return MCW_TWO_PI * (v > MCW_R(0.5) ? v - 1 : v);
+}
+
 /* The direction with azimuth phi, sin(theta) = s and cos(theta) = z about +z. */
 static inline MCW_VEC3 MCW_FN(mcw__polar_dir)(MCW_T s, MCW_T z, MCW_T phi) {
     return MCW_FN(mcw_make_vec3)(s * MCW_COS(phi), s * MCW_SIN(phi), z);

@@ -5,8 +5,9 @@
  * which float32 holds to full relative precision down to microradians and below; the
  * cosine of a tiny cone (cos_cutoff) would round to 1 and collapse the cone.  Inside,
  * everything works in t.  Valid half-angle: 0 < alpha <= pi (alpha = pi is the whole
- * sphere, pi/2 the hemisphere).  In this scalar API an alpha outside that range gives
- * NaN from every function; the batch API rejects it with a status.
+ * sphere, pi/2 the hemisphere).  The same caps can be given directly by t_max
+ * (mcw_square_to_uniform_cap).  In this scalar API a size outside its range gives NaN
+ * from every function; the batch API rejects it with a status.
  */
 
 /** 1 - cos(half_angle) = 2 sin^2(half_angle / 2), accurate for tiny angles; NaN for a
@@ -22,29 +23,57 @@ static inline int MCW_FN(mcw__param_half_angle)(MCW_T in, MCW_T *out) {
     return !(in > 0 && in <= MCW_PI);
 }
 
-/** Uniform direction in the cone of the given half-angle about +z (density per unit
- *  solid angle 1 / (2 pi (1 - cos alpha))): t = u.x t_max, sin(theta) = sqrt(t (2 - t)),
- *  phi = 2 pi u.y (PBRT-v4 Sec. A.5.4, SampleUniformCone, rewritten in t).  u.x is
- *  clamped to [0, 1 - ulp] so samples stay strictly inside the cap. */
-static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cone)(MCW_VEC2 u, MCW_T half_angle) {
-    MCW_T t = MCW_FN(mcw__clamp_open)(u.x) * MCW_FN(mcw_cone_one_minus_cos)(half_angle);
-    return MCW_FN(mcw__polar_dir)(MCW_FN(mcw__sin_from_t)(t), 1 - t,
-                                  MCW_TWO_PI * MCW_FN(mcw__clamp01)(u.y));
+/* Validate a cap size 1 - cos(alpha) for the batch kernels: in (0, 2]. */
+static inline int MCW_FN(mcw__param_one_minus_cos)(MCW_T in, MCW_T *out) {
+    *out = in;
+    return !(in > 0 && in <= 2);
 }
 
-/** Density of mcw_square_to_uniform_cone per unit solid angle: 1 / (2 pi t_max) inside
- *  the cap (t from (x^2 + y^2) / (1 + z), compared with t_max widened by 8 ulp), else 0. */
-static inline MCW_T MCW_FN(mcw_square_to_uniform_cone_pdf)(MCW_VEC3 w, MCW_T half_angle) {
-    MCW_T t_max = MCW_FN(mcw_cone_one_minus_cos)(half_angle);
+/* t_max itself if it is a valid cap size, else NaN (so every function gives NaN). */
+static inline MCW_T MCW_FN(mcw__cap_t)(MCW_T one_minus_cos) {
+    return one_minus_cos > 0 && one_minus_cos <= 2 ? one_minus_cos : MCW_NAN;
+}
+
+/** Uniform direction in the spherical cap 1 - cos(theta) <= one_minus_cos about +z (density
+ *  per unit solid angle 1 / (2 pi one_minus_cos)): t = u.x t_max, sin(theta) =
+ *  sqrt(t (2 - t)), phi = 2 pi u.y (PBRT-v4 Sec. A.5.4, SampleUniformCone, written in t).
+ *  The cap is given by t_max = 1 - cos(alpha) in (0, 2], which keeps full precision for
+ *  cones of any size (1e-14 for a cone of 1.4e-7 rad); outside that range: NaN.  u.x is
+ *  clamped to [0, 1 - ulp] so samples stay strictly inside the cap. */
+static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cap)(MCW_VEC2 u, MCW_T one_minus_cos) {
+    MCW_T t = MCW_FN(mcw__clamp_open)(u.x) * MCW_FN(mcw__cap_t)(one_minus_cos);
+    return MCW_FN(mcw__polar_dir)(MCW_FN(mcw__sin_from_t)(t), 1 - t, MCW_FN(mcw__azimuth)(u.y));
+}
+
+/** Density of mcw_square_to_uniform_cap per unit solid angle: 1 / (2 pi t_max) inside the
+ *  cap (t from (x^2 + y^2) / (1 + z), compared with t_max widened by 8 ulp), else 0. */
+static inline MCW_T MCW_FN(mcw_square_to_uniform_cap_pdf)(MCW_VEC3 w, MCW_T one_minus_cos) {
+    MCW_T t_max = MCW_FN(mcw__cap_t)(one_minus_cos);
     MCW_T t = MCW_FN(mcw__one_minus_z)(w);
     return t <= t_max * (1 + MCW_SUPPORT_SLACK) ? MCW_INV_2PI / t_max
                                                 : (t_max == t_max ? MCW_R(0.0) : MCW_NAN);
 }
 
-/** Inverse of mcw_square_to_uniform_cone: u = (t / t_max, phi / 2pi) in [0, 1 - ulp]^2;
- *  seam at phi = 0; directions outside the cone clamp to u.x = 1 - ulp. */
-static inline MCW_VEC2 MCW_FN(mcw_uniform_cone_to_square)(MCW_VEC3 w, MCW_T half_angle) {
-    MCW_T t_max = MCW_FN(mcw_cone_one_minus_cos)(half_angle);
+/** Inverse of mcw_square_to_uniform_cap: u = (t / t_max, phi / 2pi) in [0, 1 - ulp]^2;
+ *  seam at phi = 0; directions outside the cap clamp to u.x = 1 - ulp. */
+static inline MCW_VEC2 MCW_FN(mcw_uniform_cap_to_square)(MCW_VEC3 w, MCW_T one_minus_cos) {
+    MCW_T t_max = MCW_FN(mcw__cap_t)(one_minus_cos);
     return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(MCW_FN(mcw__one_minus_z)(w) / t_max),
-                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
+                                 MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
+}
+
+/** Uniform direction in the cone of the given half-angle about +z: the cap of
+ *  t_max = mcw_cone_one_minus_cos(half_angle) (density 1 / (2 pi (1 - cos alpha))). */
+static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cone)(MCW_VEC2 u, MCW_T half_angle) {
+    return MCW_FN(mcw_square_to_uniform_cap)(u, MCW_FN(mcw_cone_one_minus_cos)(half_angle));
+}
+
+/** Density of mcw_square_to_uniform_cone per unit solid angle (see the cap's). */
+static inline MCW_T MCW_FN(mcw_square_to_uniform_cone_pdf)(MCW_VEC3 w, MCW_T half_angle) {
+    return MCW_FN(mcw_square_to_uniform_cap_pdf)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle));
+}
+
+/** Inverse of mcw_square_to_uniform_cone, in [0, 1 - ulp]^2 (see the cap's). */
+static inline MCW_VEC2 MCW_FN(mcw_uniform_cone_to_square)(MCW_VEC3 w, MCW_T half_angle) {
+    return MCW_FN(mcw_uniform_cap_to_square)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle));
 }

@@ -5,7 +5,7 @@
  *  u in [0, 1]^2 (clamped; NaN propagates); the point lies in the closed unit disk. */
 static inline MCW_VEC2 MCW_FN(mcw_square_to_uniform_disk)(MCW_VEC2 u) {
     MCW_T r = MCW_SQRT(MCW_FN(mcw__clamp01)(u.x));
-    MCW_T phi = MCW_TWO_PI * MCW_FN(mcw__clamp01)(u.y);
+    MCW_T phi = MCW_FN(mcw__azimuth)(u.y);
     return MCW_FN(mcw_make_vec2)(r * MCW_COS(phi), r * MCW_SIN(phi));
 }
 
