@@ -22,7 +22,7 @@ SOURCES := $(ALL_MODULES:%=csrc/%.c) csrc/registry.c
 upper = $(shell echo $(1) | tr a-z A-Z)
 SELECT := -DMCW_SELECT_MODULES $(foreach m,$(MODULES),-DMCW_HAVE_$(call upper,$(m))=1)
 
-.PHONY: all test test-c test-headers test-select test-py report bench docs chi2-summary lib clean
+.PHONY: all test test-c test-headers test-select test-py report bench docs chi2-summary accuracy lib clean
 
 all: $(VENV)/.built
 
@@ -84,3 +84,6 @@ docs: $(VENV)/.built
 
 chi2-summary: $(VENV)/.built
 	$(PY) tests/chi2_summary.py
+
+accuracy: $(VENV)/.built
+	$(PY) -m mcwarp.accuracy

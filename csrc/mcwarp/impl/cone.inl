@@ -34,6 +34,16 @@ static inline MCW_T MCW_FN(mcw__cap_t)(MCW_T one_minus_cos) {
     return one_minus_cos > 0 && one_minus_cos <= 2 ? one_minus_cos : MCW_NAN;
 }
 
+/* A direction of the cap t <= t_max, given t_max and 2 - t_max (both accurate): t = u.x
+ * t_max, and 2 - t = (2 - t_max) + (1 - u.x) t_max, which keeps sin(theta) =
+ * sqrt(t (2 - t)) accurate also for caps near the whole sphere, where 2 - t cancels. */
+static inline MCW_VEC3 MCW_FN(mcw__cap_sample)(MCW_VEC2 u, MCW_T t_max, MCW_T two_minus_t_max) {
+    MCW_T v = MCW_FN(mcw__clamp_open)(u.x);
+    MCW_T t = v * t_max;
+    MCW_T s2 = t * (two_minus_t_max + (1 - v) * t_max);
+    return MCW_FN(mcw__polar_dir)(MCW_SQRT(s2), 1 - t, MCW_FN(mcw__azimuth)(u.y));
+}
+
 /** Uniform direction in the spherical cap 1 - cos(theta) <= one_minus_cos about +z (density
  *  per unit solid angle 1 / (2 pi one_minus_cos)): t = u.x t_max, sin(theta) =
  *  sqrt(t (2 - t)), phi = 2 pi u.y (PBRT-v4 Sec. A.5.4, SampleUniformCone, written in t).
@@ -41,8 +51,8 @@ static inline MCW_T MCW_FN(mcw__cap_t)(MCW_T one_minus_cos) {
  *  cones of any size (1e-14 for a cone of 1.4e-7 rad); outside that range: NaN.  u.x is
  *  clamped to [0, 1 - ulp] so samples stay strictly inside the cap. */
 static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cap)(MCW_VEC2 u, MCW_T one_minus_cos) {
-    MCW_T t = MCW_FN(mcw__clamp_open)(u.x) * MCW_FN(mcw__cap_t)(one_minus_cos);
-    return MCW_FN(mcw__polar_dir)(MCW_FN(mcw__sin_from_t)(t), 1 - t, MCW_FN(mcw__azimuth)(u.y));
+    MCW_T t_max = MCW_FN(mcw__cap_t)(one_minus_cos);
+    return MCW_FN(mcw__cap_sample)(u, t_max, 2 - t_max);
 }
 
 /** Density of mcw_square_to_uniform_cap per unit solid angle: 1 / (2 pi t_max) inside the
@@ -65,7 +75,9 @@ static inline MCW_VEC2 MCW_FN(mcw_uniform_cap_to_square)(MCW_VEC3 w, MCW_T one_m
 /** Uniform direction in the cone of the given half-angle about +z: the cap of
  *  t_max = mcw_cone_one_minus_cos(half_angle) (density 1 / (2 pi (1 - cos alpha))). */
 static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cone)(MCW_VEC2 u, MCW_T half_angle) {
-    return MCW_FN(mcw_square_to_uniform_cap)(u, MCW_FN(mcw_cone_one_minus_cos)(half_angle));
+    /* 2 - t_max = 1 + cos(alpha) = 2 cos^2(alpha / 2): accurate for cones near the sphere */
+    MCW_T c = MCW_COS(MCW_R(0.5) * half_angle);
+    return MCW_FN(mcw__cap_sample)(u, MCW_FN(mcw_cone_one_minus_cos)(half_angle), 2 * c * c);
 }
 
 /** Density of mcw_square_to_uniform_cone per unit solid angle (see the cap's). */

@@ -2,15 +2,16 @@
 
 /** Cosine-weighted direction on the upper hemisphere (density cos(theta)/pi per unit
  *  solid angle) by Malley's method: a concentric-disk point lifted to z = sqrt(1 - r^2).
- *  z is computed as sqrt((1 - r)(1 + r)) from the concentric radius r, so it keeps full
- *  relative precision at the rim (1 - x^2 - y^2 would cancel).  Edge samples with r = 1
+ *  z is computed as 2 sqrt(v (1 - v)) from the sample coordinate v that sets the
+ *  concentric radius r = |2v - 1|, so it keeps full relative precision at the rim
+ *  (1 - x^2 - y^2 would cancel, and so would 1 - r^2 from the rounded r).  Edge samples with r = 1
  *  (u.x or u.y equal to 0 or 1) are nudged to z = MCW_SQRT_MIN (2^-63 / 2^-511), so every
  *  sample has a positive, normal pdf.  PBRT-v4 Sec. A.5.3; Shirley & Chiu 1997.
  *  u in [0, 1]^2 (clamped; NaN propagates to x and y). */
 static inline MCW_VEC3 MCW_FN(mcw_square_to_cosine_hemisphere)(MCW_VEC2 u) {
-    MCW_T r;
-    MCW_VEC2 p = MCW_FN(mcw__concentric)(u, &r);
-    MCW_T z = MCW_SQRT((1 - r) * (1 + r));
+    MCW_T one_minus_r2;
+    MCW_VEC2 p = MCW_FN(mcw__concentric)(u, &one_minus_r2);
+    MCW_T z = MCW_SQRT(one_minus_r2);
     return MCW_FN(mcw_make_vec3)(p.x, p.y, z > MCW_SQRT_MIN ? z : MCW_SQRT_MIN);
 }
 

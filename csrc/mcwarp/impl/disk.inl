@@ -22,25 +22,29 @@ static inline MCW_VEC2 MCW_FN(mcw_uniform_disk_to_square)(MCW_VEC2 p) {
                             MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(p.y, p.x)));
 }
 
-/* The concentric map, also returning its signed radius r (|r| = distance from the
- * centre, exactly as computed from u: the cosine lift needs 1 - r^2 without the
- * cancellation of 1 - x^2 - y^2). */
-static inline MCW_VEC2 MCW_FN(mcw__concentric)(MCW_VEC2 u, MCW_T *radius) {
-    MCW_T a = 2 * MCW_FN(mcw__clamp01)(u.x) - 1;
-    MCW_T b = 2 * MCW_FN(mcw__clamp01)(u.y) - 1;
-    MCW_T r, phi;
+/* The concentric map, also returning 1 - r^2 of the point exactly as the sample gives
+ * it: r = |2v - 1| for the dominant coordinate v, so 1 - r^2 = 4 v (1 - v), computed
+ * from v itself (1 - v is exact for v >= 1/2).  The cosine lift needs it: 1 - x^2 - y^2,
+ * or 1 - r^2 from the rounded r, cancels at the rim, where 2v - 1 has already lost the
+ * low bits of v. */
+static inline MCW_VEC2 MCW_FN(mcw__concentric)(MCW_VEC2 u, MCW_T *one_minus_r2) {
+    MCW_T ux = MCW_FN(mcw__clamp01)(u.x), uy = MCW_FN(mcw__clamp01)(u.y);
+    MCW_T a = 2 * ux - 1, b = 2 * uy - 1;
+    MCW_T r, phi, v;
     if (a == 0 && b == 0) { /* the centre: both ratios below would be 0/0 */
-        *radius = 0;
+        *one_minus_r2 = 1;
         return MCW_FN(mcw_make_vec2)(0, 0);
     }
     if (MCW_FABS(a) > MCW_FABS(b)) {
         r = a;
         phi = MCW_PI_4 * (b / a);
+        v = ux;
     } else {
         r = b;
         phi = MCW_PI_2 - MCW_PI_4 * (a / b);
+        v = uy;
     }
-    *radius = MCW_FABS(r);
+    *one_minus_r2 = 4 * v * (1 - v);
     return MCW_FN(mcw_make_vec2)(r * MCW_COS(phi), r * MCW_SIN(phi));
 }
 
@@ -50,8 +54,8 @@ static inline MCW_VEC2 MCW_FN(mcw__concentric)(MCW_VEC2 u, MCW_T *radius) {
  *  single-branch form.  The centre u = (0.5, 0.5) is guarded (no 0/0).  u in [0, 1]^2
  *  (clamped; NaN propagates). */
 static inline MCW_VEC2 MCW_FN(mcw_square_to_uniform_disk_concentric)(MCW_VEC2 u) {
-    MCW_T r;
-    return MCW_FN(mcw__concentric)(u, &r);
+    MCW_T one_minus_r2;
+    return MCW_FN(mcw__concentric)(u, &one_minus_r2);
 }
 
 /** Density of mcw_square_to_uniform_disk_concentric per unit area: 1/pi inside the
