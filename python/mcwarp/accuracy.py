@@ -6,7 +6,8 @@ same inputs, and the error is expressed in units of the working precision's epsi
 (an "ulp of 1": 2^-23 for float32, 2^-52 for float64):
 
 * forward maps: the angle between result and reference, in ulps of 1 (directions), or
-  the distance (disk points); and the relative error of sin(theta) -- the distance from
+  the distance (disk points); the largest error of one component, in ulps of 1; and the
+  relative error of sin(theta) -- the distance from
   the lobe's axis, read from the result's x and y in the lobe's own frame -- or of the
   disk radius, wherever the reference is a normal number;
 * pdfs: the relative error, at the (rounded) points the forward map produced;
@@ -51,7 +52,8 @@ EDGES = (0.0, 2.0**-24, 2.0**-53, 0.5 - 2.0**-53, 0.5, 0.5 + 2.0**-52, 1 - 2.0**
 TYPES = {"f32": np.float32, "f64": np.float64}
 
 # The bounds the tests assert (in ulps of the working precision), per metric.
-BOUNDS = {"angle": 4.0, "sin": 8.0, "pdf": 16.0, "inverse": 8.0}
+BOUNDS = {"angle": 4.0, "component": 4.0, "sin": 8.0, "pdf": 16.0, "inverse": 8.0}
+METRICS = tuple(BOUNDS)
 
 
 # --------------------------------------------------------------------------- reference
@@ -326,6 +328,7 @@ class Errors:
     label: str
     tag: str
     angle: np.ndarray     # forward: angle (directions) or distance (disk), in ulps of 1
+    component: np.ndarray  # forward: largest error of one component, in ulps of 1
     sin: np.ndarray       # forward: relative error of sin(theta) / disk radius (normal refs)
     pdf: np.ndarray       # pdf: relative error
     inverse: np.ndarray   # inverse: |u - u_ref|, away from the seam
@@ -361,11 +364,12 @@ def measure(stem, label, params, tag, n_random=256):
         bad.append("inverse outside [0, 1)")
     axis = lobe_axis(stem, params)
     frame = _frame(axis)
-    ang, sin_err, pdf_err, inv_err = [], [], [], []
+    ang, comp, sin_err, pdf_err, inv_err = [], [], [], [], []
     for i in range(len(u)):
         ui = [_f(u[i, 0]), _f(u[i, 1])]
         ref = fwd_ref(ui, params, P)
         ours = [_f(c) for c in x[i]]
+        comp.append(float(max(abs(a - b) for a, b in zip(ours, ref)) / P.eps))
         if warp.dim_out == 3:
             cross = [ours[1] * ref[2] - ours[2] * ref[1], ours[2] * ref[0] - ours[0] * ref[2],
                      ours[0] * ref[1] - ours[1] * ref[0]]
@@ -394,8 +398,8 @@ def measure(stem, label, params, tag, n_random=256):
         # the point is undefined or set by its rounding
         near_seam = min(vr[1], 1 - vr[1]) < mpmath.mpf("1e-3") or s_ref < mpmath.mpf("1e-3") * (warp.dim_out == 3)
         inv_err.append(float(max(d0, 0 if near_seam else d1) / P.eps))
-    return Errors(stem, label, tag, np.array(ang), np.array(sin_err), np.array(pdf_err), np.array(inv_err),
-                  bad)
+    return Errors(stem, label, tag, np.array(ang), np.array(comp), np.array(sin_err), np.array(pdf_err),
+                  np.array(inv_err), bad)
 
 
 def frame_errors(tag):
@@ -487,20 +491,22 @@ def to_markdown(results, frames, n_random):
              "points per row (see the module docstring for the metrics). Errors are in units "
              "of the precision's epsilon (2^-23 float32, 2^-52 float64): `angle`, the angle "
              "between result and reference (for the disks, their distance) in ulps of 1; "
+             "`component`, the largest error of one component, in ulps of 1; "
              "`sin`, the relative error of sin(theta) about the lobe axis (disk: the radius); "
              "`pdf`, the relative error of the density at the produced sample; `inverse`, the "
              "error of u away from the azimuth seam and the poles. Bounds asserted by "
-             "`tests/test_accuracy.py`: angle <= {angle:g}, sin <= {sin:g}, pdf <= {pdf:g}, "
+             "`tests/test_accuracy.py`: angle <= {angle:g}, component <= {component:g}, "
+             "sin <= {sin:g}, pdf <= {pdf:g}, "
              "inverse <= {inverse:g}; a row marked with a note is a documented limit, not "
              "asserted. Every row also has no NaN/Inf, no sample with pdf 0 and no u outside "
              "[0, 1) (\"hard failures\").".format(**BOUNDS), ""]
     notes = {}
-    lines.append("| function | precision | parameters | angle max / p99.9 | sin max / p99.9 | "
-                 "pdf max / p99.9 | inverse max / p99.9 | hard failures |")
-    lines.append("|---|---|---|---|---|---|---|---|")
+    lines.append("| function | precision | parameters | angle max / p99.9 | component max / p99.9 | "
+                 "sin max / p99.9 | pdf max / p99.9 | inverse max / p99.9 | hard failures |")
+    lines.append("|---|---|---|---|---|---|---|---|---|")
     for r in results:
         cells = []
-        for metric in ("angle", "sin", "pdf", "inverse"):
+        for metric in METRICS:
             mx, q = _stats(getattr(r, metric))
             why = limit(r.stem, r.label, r.tag, metric)
             mark = ""
