@@ -7,8 +7,9 @@ PY     := $(VENV)/bin/python
 BUILD  := build
 
 # Pinned floating-point behaviour, the same as python/mcwarp/_build.py: no -ffast-math,
-# no FMA contraction (results do not depend on the compiler's fusing choices).
-CFLAGS_FP := -O2 -ffp-contract=off -fno-math-errno
+# no FMA contraction (results do not depend on the compiler's fusing choices); no errno
+# and no trapping-math, which change no value but let the kernels vectorise.
+CFLAGS_FP := -O3 -ffp-contract=off -fno-math-errno -fno-trapping-math
 # Every C file and header must pass these; -Wdouble-promotion keeps doubles out of
 # the float32 instances.
 CWARN := -std=c99 -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror

@@ -3,8 +3,11 @@
 The declarations are not kept by hand: the C preprocessor expands the registry
 (``csrc/mcwarp/impl/protos.h``, which includes no system header) into plain
 prototypes, and those are the cdef.  The extension compiles the module sources with
-the same pinned floating-point flags as the C tests (no ``-ffast-math``; FMA
-contraction off, so results do not depend on the compiler's fusing choices).
+the same pinned floating-point flags as the C tests: no ``-ffast-math``; FMA
+contraction off, so results do not depend on the compiler's fusing choices;
+``-fno-math-errno`` and ``-fno-trapping-math``, which change no result (IEEE
+rounding, NaN and infinity semantics stay) but let sqrt inline and the branch-free
+selects of the warps vectorise.
 """
 import os
 import shlex
@@ -18,7 +21,7 @@ CSRC = os.path.join(ROOT, "csrc")
 #: Every C source of csrc/ (each module's kernels, and the registry table).
 SOURCES = sorted(n[:-2] for n in os.listdir(CSRC) if n.endswith(".c"))
 #: Pinned floating-point behaviour, shared with the Makefile's C builds.
-CFLAGS = ["-std=c99", "-O2", "-ffp-contract=off", "-fno-math-errno"]
+CFLAGS = ["-std=c99", "-O3", "-ffp-contract=off", "-fno-math-errno", "-fno-trapping-math"]
 
 
 def _preprocess(path):

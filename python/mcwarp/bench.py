@@ -45,7 +45,7 @@ NUMPY = {
     "square_to_cosine_hemisphere": _np_cosine,
     "square_to_phong_lobe": _np_phong,
 }
-DEFAULT_PARAMS = {"exponent": 100.0, "axis": (0.36, 0.48, 0.8), "half_angle": 0.3}
+DEFAULT_PARAMS = {"exponent": 100.0, "axis": (0.36, 0.48, 0.8), "half_angle": 0.3, "one_minus_cos": 0.05}
 
 
 def _median_time(fn, repeats):

@@ -365,6 +365,33 @@ static void test_lowdiscrepancy(void) {
     check(mcw_sobol_f64_n(2, 1, 0xffffffffu, 0u, 0, s64) == MCW_ERR_SIZE, "index >= 2^32 rejected", "sobol");
 }
 
+/* mcw_sincos_turns against libm: float32 against sin/cos in double, float64 against
+ * sinl/cosl in long double; the documented bound is 1.5 ulps of 1. */
+static void test_sincos_turns(void) {
+    mcw_pcg32 rng;
+    int i;
+    double worst32 = 0, worst64 = 0;
+    char what[128];
+    const long double two_pi = 6.283185307179586476925286766559L;
+    mcw_pcg32_seed(&rng, 123u, 4u);
+    for (i = 0; i < 2000000; ++i) {
+        double u = i < 1000 ? i / 999.0 : mcw_pcg32_next_f64(&rng);
+        float uf = (float)u;
+        float s32, c32;
+        double s64, c64;
+        mcw_sincos_turns_f32(uf, &s32, &c32);
+        mcw_sincos_turns_f64(u, &s64, &c64);
+        worst32 = fmax(worst32, fmax(fabs((double)s32 - sin(6.283185307179586 * (double)uf)),
+                                     fabs((double)c32 - cos(6.283185307179586 * (double)uf))) / 0x1p-23);
+        worst64 = fmax(worst64, (double)(fmaxl(fabsl((long double)s64 - sinl(two_pi * u)),
+                                               fabsl((long double)c64 - cosl(two_pi * u))) / 0x1p-52L));
+    }
+    snprintf(what, sizeof what, "float32 within 1.5 ulps of 1 (worst %.3g)", worst32);
+    check(worst32 <= 1.5, what, "sincos_turns");
+    snprintf(what, sizeof what, "float64 within 1.5 ulps of 1 (worst %.3g)", worst64);
+    check(worst64 <= 1.5, what, "sincos_turns");
+}
+
 int main(void) {
     make_inputs();
     MCW_REGISTRY(RUN_ENTRY)
@@ -373,6 +400,7 @@ int main(void) {
     test_rejection();
     test_frame();
     test_lowdiscrepancy();
+    test_sincos_turns();
     check(mcw_registry_size() > 0 && mcw_registry_get(mcw_registry_size()) == NULL,
           "registry table size and bounds", "registry");
     printf("%d passed, %d failed\n", passed, failed);

@@ -40,18 +40,56 @@ static inline MCW_T MCW_FN(mcw__azimuth_to_unit)(MCW_T phi) {
     return MCW_FN(mcw__clamp_open)(u < 0 ? u + 1 : u);
 }
 
-/* The azimuth 2 pi u of a sample u in [0, 1], taken in (-pi, pi]: u - 1 is exact for
- * u > 0.5 (Sterbenz), and 2 pi (u - 1) has half the rounding error of 2 pi u there, so
- * near u = 1 the direction's small y component keeps its relative precision.  NaN
- * propagates. */
-static inline MCW_T MCW_FN(mcw__azimuth)(MCW_T u) {
-    MCW_T v = MCW_FN(mcw__clamp01)(u);
-    return MCW_TWO_PI * (v > MCW_R(0.5) ? v - 1 : v);
+/** sin(2 pi u) and cos(2 pi u) of an angle u given in turns, |u| <= 2^20, without libm.
+ *  The reduction is exact: q = round(4 u) and r = u - q/4 in [-1/8, 1/8] are computed
+ *  without rounding (q/4 lies on a coarser grid than u), so the argument keeps every bit
+ *  of u (2 pi u would round first).  sin(2 pi r) and cos(2 pi r) are Taylor polynomials
+ *  in r to r^17 and r^18 (truncation below 1e-19 relative), evaluated by Horner in the
+ *  working precision; the quadrant is a branch-free swap and sign.  Error bound, tested
+ *  against libm in double (tests/c/test_core.c): 1.5 ulps of 1 in float32 and float64.
+ *  Unlike sinf/cosf it vectorises.  NaN propagates. */
+static inline void MCW_FN(mcw_sincos_turns)(MCW_T u, MCW_T *sin_out, MCW_T *cos_out) {
+    MCW_T finite_u = u == u ? u : MCW_R(0.0); /* NaN -> int would be undefined */
+    int32_t q = (int32_t)(4 * finite_u + (u >= 0 ? MCW_R(0.5) : MCW_R(-0.5)));
+    MCW_T a, b;
+    MCW_T r = u - (MCW_T)q * MCW_R(0.25);
+    MCW_T r2 = r * r;
+    MCW_T sp = MCW_R(0.104229162208139841173);
+    MCW_T cp = MCW_R(-0.0363828411425456707718);
+    MCW_T sn, cs;
+    sp = sp * r2 + MCW_R(-0.718122301778500512232);
+    sp = sp * r2 + MCW_R(3.81995258484828212773);
+    sp = sp * r2 + MCW_R(-15.0946425768229903918);
+    sp = sp * r2 + MCW_R(42.058693944897653145);
+    sp = sp * r2 + MCW_R(-76.7058597530613858416);
+    sp = sp * r2 + MCW_R(81.6052492760750542034);
+    sp = sp * r2 + MCW_R(-41.341702240399760234);
+    sp = sp * r2 + MCW_R(6.28318530717958647693);
+    cp = cp * r2 + MCW_R(0.28200596845579121507);
+    cp = cp * r2 + MCW_R(-1.71439071108867206542);
+    cp = cp * r2 + MCW_R(7.90353637131846880421);
+    cp = cp * r2 + MCW_R(-26.4262567833743974529);
+    cp = cp * r2 + MCW_R(60.2446413718766603627);
+    cp = cp * r2 + MCW_R(-85.456817206693727736);
+    cp = cp * r2 + MCW_R(64.939394022668291491);
+    cp = cp * r2 + MCW_R(-19.7392088021787172377);
+    cp = cp * r2 + MCW_R(1.0);
+    sn = sp * r;
+    cs = cp;
+    /* angle = 2 pi r + q pi/2, quadrant q & 3 (two's complement keeps it right for q < 0):
+     * odd quadrants swap sin and cos; sin is negative in quadrants 2, 3, cos in 1, 2 */
+    a = (q & 1) ? cs : sn;
+    b = (q & 1) ? sn : cs;
+    *sin_out = (q & 2) ? -a : a;
+    *cos_out = ((q + 1) & 2) ? -b : b;
 }
 
-/* The direction with azimuth phi, sin(theta) = s and cos(theta) = z about +z. */
-static inline MCW_VEC3 MCW_FN(mcw__polar_dir)(MCW_T s, MCW_T z, MCW_T phi) {
-    return MCW_FN(mcw_make_vec3)(s * MCW_COS(phi), s * MCW_SIN(phi), z);
+/* The direction with sin(theta) = s and cos(theta) = z about +z, at the azimuth of the
+ * sample u in [0, 1] (2 pi u; clamped, NaN propagates). */
+static inline MCW_VEC3 MCW_FN(mcw__polar_dir)(MCW_T s, MCW_T z, MCW_T u) {
+    MCW_T sn, cs;
+    MCW_FN(mcw_sincos_turns)(MCW_FN(mcw__clamp01)(u), &sn, &cs);
+    return MCW_FN(mcw_make_vec3)(s * cs, s * sn, z);
 }
 
 /* 1 - cos(theta) of a unit direction about +z, without cancellation near the pole:

@@ -41,7 +41,7 @@ static inline MCW_VEC3 MCW_FN(mcw__cap_sample)(MCW_VEC2 u, MCW_T t_max, MCW_T tw
     MCW_T v = MCW_FN(mcw__clamp_open)(u.x);
     MCW_T t = v * t_max;
     MCW_T s2 = t * (two_minus_t_max + (1 - v) * t_max);
-    return MCW_FN(mcw__polar_dir)(MCW_SQRT(s2), 1 - t, MCW_FN(mcw__azimuth)(u.y));
+    return MCW_FN(mcw__polar_dir)(MCW_SQRT(s2), 1 - t, u.y);
 }
 
 /** Uniform direction in the spherical cap 1 - cos(theta) <= one_minus_cos about +z (density

@@ -5,8 +5,9 @@
  *  u in [0, 1]^2 (clamped; NaN propagates); the point lies in the closed unit disk. */
 static inline MCW_VEC2 MCW_FN(mcw_square_to_uniform_disk)(MCW_VEC2 u) {
     MCW_T r = MCW_SQRT(MCW_FN(mcw__clamp01)(u.x));
-    MCW_T phi = MCW_FN(mcw__azimuth)(u.y);
-    return MCW_FN(mcw_make_vec2)(r * MCW_COS(phi), r * MCW_SIN(phi));
+    MCW_T sn, cs;
+    MCW_FN(mcw_sincos_turns)(MCW_FN(mcw__clamp01)(u.y), &sn, &cs);
+    return MCW_FN(mcw_make_vec2)(r * cs, r * sn);
 }
 
 /** Density of mcw_square_to_uniform_disk per unit area: 1/pi inside the closed unit
@@ -30,22 +31,24 @@ static inline MCW_VEC2 MCW_FN(mcw_uniform_disk_to_square)(MCW_VEC2 p) {
 static inline MCW_VEC2 MCW_FN(mcw__concentric)(MCW_VEC2 u, MCW_T *one_minus_r2) {
     MCW_T ux = MCW_FN(mcw__clamp01)(u.x), uy = MCW_FN(mcw__clamp01)(u.y);
     MCW_T a = 2 * ux - 1, b = 2 * uy - 1;
-    MCW_T r, phi, v;
+    MCW_T r, turns, v, sn, cs;
     if (a == 0 && b == 0) { /* the centre: both ratios below would be 0/0 */
         *one_minus_r2 = 1;
         return MCW_FN(mcw_make_vec2)(0, 0);
     }
+    /* the angle in turns: (pi/4)(b/a) radians is (b/a)/8 of a turn */
     if (MCW_FABS(a) > MCW_FABS(b)) {
         r = a;
-        phi = MCW_PI_4 * (b / a);
+        turns = MCW_R(0.125) * (b / a);
         v = ux;
     } else {
         r = b;
-        phi = MCW_PI_2 - MCW_PI_4 * (a / b);
+        turns = MCW_R(0.25) - MCW_R(0.125) * (a / b);
         v = uy;
     }
     *one_minus_r2 = 4 * v * (1 - v);
-    return MCW_FN(mcw_make_vec2)(r * MCW_COS(phi), r * MCW_SIN(phi));
+    MCW_FN(mcw_sincos_turns)(turns, &sn, &cs);
+    return MCW_FN(mcw_make_vec2)(r * cs, r * sn);
 }
 
 /** Uniform point on the unit disk (per unit area) by the concentric map, which keeps

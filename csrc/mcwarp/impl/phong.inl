@@ -34,8 +34,7 @@ static inline int MCW_FN(mcw__param_axis)(const MCW_T *in, MCW_VEC3 *out) {
 
 /* The lobe about +z, given t = 1 - cos(theta) and the azimuth sample. */
 static inline MCW_VEC3 MCW_FN(mcw__lobe_dir)(MCW_T t, MCW_T uy) {
-    return MCW_FN(mcw__polar_dir)(MCW_FN(mcw__sin_from_t)(t), 1 - t,
-                                  MCW_FN(mcw__azimuth)(uy));
+    return MCW_FN(mcw__polar_dir)(MCW_FN(mcw__sin_from_t)(t), 1 - t, uy);
 }
 
 /* 1 - cos(theta) of the sample u.x for exponent n. */

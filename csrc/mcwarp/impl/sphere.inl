@@ -7,7 +7,7 @@
 static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_sphere)(MCW_VEC2 u) {
     MCW_T v = MCW_FN(mcw__clamp01)(u.x);
     MCW_T s = 2 * MCW_SQRT(v * (1 - v));
-    return MCW_FN(mcw__polar_dir)(s, 1 - 2 * v, MCW_FN(mcw__azimuth)(u.y));
+    return MCW_FN(mcw__polar_dir)(s, 1 - 2 * v, u.y);
 }
 
 /** Density of mcw_square_to_uniform_sphere per unit solid angle: 1/(4 pi) for every
@@ -30,8 +30,7 @@ static inline MCW_VEC2 MCW_FN(mcw_uniform_sphere_to_square)(MCW_VEC3 w) {
  *  [0, 1 - ulp], so z >= ulp > 0: no sample lies on the rim.  PBRT-v4 Sec. A.5.2. */
 static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_hemisphere)(MCW_VEC2 u) {
     MCW_T t = MCW_FN(mcw__clamp_open)(u.x);
-    return MCW_FN(mcw__polar_dir)(MCW_FN(mcw__sin_from_t)(t), 1 - t,
-                                  MCW_FN(mcw__azimuth)(u.y));
+    return MCW_FN(mcw__polar_dir)(MCW_FN(mcw__sin_from_t)(t), 1 - t, u.y);
 }
 
 /** Density of mcw_square_to_uniform_hemisphere per unit solid angle: 1/(2 pi) for
