@@ -121,6 +121,8 @@ def test_parameter_type_and_count_errors():
         mcwarp.square_to_phong_lobe(U, "10")
     with pytest.raises(TypeError, match="exponent must be a real number"):
         mcwarp.square_to_phong_lobe(U, [1.0, 2.0])
+    with pytest.raises(TypeError, match="exponent must be a real number"):
+        mcwarp.square_to_phong_lobe(U, True)
     with pytest.raises(ValueError, match=r"axis must have shape \(3,\), got \(2,\)"):
         mcwarp.square_to_phong_lobe_axis(U, 1.0, (0.0, 1.0))
     with pytest.raises(TypeError, match="takes u and exponent"):

@@ -127,12 +127,11 @@ def check_out(out, shape, dtype, fname):
 def _param_value(param, value, fname, dtype, ctype):
     """A C argument for one shape parameter, plus the object that keeps it alive."""
     if param.size == 1:
-        if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-            if not (isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf"):
-                raise TypeError(
-                    f"{fname}: {param.name} must be a real number ({param.range}), "
-                    f"got {type(value).__name__}"
-                )
+        real = isinstance(value, numbers.Real) or (
+            isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf")
+        if not real or isinstance(value, (bool, np.bool_)):
+            raise TypeError(f"{fname}: {param.name} must be a real number ({param.range}), "
+                            f"got {type(value).__name__}")
         return float(value), None
     arr = np.asarray(value)
     if arr.dtype.kind not in "iuf":
