@@ -180,3 +180,16 @@ def test_frame_argument_errors():
         mcwarp.frame_to_world(np.ones((2, 3)), (0, 0, 0))
     with pytest.raises(ValueError, match=r"v must have shape \(\.\.\., 3\)"):
         mcwarp.frame_to_world(np.ones((2, 2)), (0, 0, 1))
+
+
+def test_read_only_input_and_in_place_output():
+    u = np.random.default_rng(5).random((9, 2))
+    ref = mcwarp.square_to_uniform_disk_concentric(u)
+    frozen = u.copy()
+    frozen.setflags(write=False)
+    np.testing.assert_array_equal(mcwarp.square_to_uniform_disk_concentric(frozen), ref)
+    # each point is read before its result is written, so out may alias a same-shape input
+    mcwarp.square_to_uniform_disk_concentric(u, out=u)
+    np.testing.assert_array_equal(u, ref)
+    with pytest.raises(ValueError, match="writeable"):
+        mcwarp.square_to_uniform_disk_concentric(ref, out=frozen)
