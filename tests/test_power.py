@@ -64,3 +64,21 @@ def test_a_cone_sampler_one_percent_too_wide_is_rejected():
         validate.Domain.cap(axis=(0.0, 0.0, 1.0), t_max=2 * np.sin(alpha / 2) ** 2),
         n_samples=N_CHI2, seed=seed_of("power cone"), alpha=ALPHA_TEST)
     assert not res.passed and res.observed_outside > 0, str(res)
+
+
+def test_the_jacobian_check_rejects_a_wrong_pdf():
+    """pdf * |det J| == 1 is no tautology: the pdf of 1.05 n, or of the polar disk for the
+    cosine map, is off by far more than the check's 2e-5 tolerance."""
+    u = 0.05 + 0.9 * np.random.default_rng(1).random((2000, 2))
+    r = validate.jacobian_ratio(lambda v: mcwarp.square_to_phong_lobe(v, 100.0),
+                                lambda w: mcwarp.square_to_phong_lobe_pdf(w, 105.0), u)
+    assert np.max(np.abs(r - 1)) > 0.01
+    r = validate.jacobian_ratio(mcwarp.square_to_cosine_hemisphere, mcwarp.square_to_uniform_hemisphere_pdf, u)
+    assert np.max(np.abs(r - 1)) > 0.5
+
+
+def test_the_jacobian_check_validates_its_arguments():
+    with pytest.raises(ValueError, match="shape"):
+        validate.jacobian_ratio(mcwarp.square_to_uniform_disk, mcwarp.square_to_uniform_disk_pdf, np.zeros((3, 3)))
+    with pytest.raises(ValueError, match="inside"):
+        validate.jacobian_ratio(mcwarp.square_to_uniform_disk, mcwarp.square_to_uniform_disk_pdf, np.zeros((3, 2)))

@@ -148,6 +148,22 @@ def test_inverse_round_trip(case, dtype):
         assert np.max(err) <= 1e-9
 
 
+@pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
+def test_pdf_times_jacobian_is_one(case):
+    """pdf(forward(u)) |det J(u)| == 1 (float64, central differences of step 1e-6, so
+    truncation ~1e-10 and rounding ~1e-16 / 1e-6 relative): the pdf is the density of the
+    map, checked without a histogram.  u stays 1e-3 inside the square and away from the
+    concentric map's diagonals, where it is not differentiable."""
+    rng = np.random.default_rng(seed_of("jacobian", case.id))
+    u = 1e-3 + (1 - 2e-3) * rng.random((4000, 2))
+    if "concentric" in case.warp.stem or "cosine" in case.warp.stem:
+        a, b = np.abs(2 * u[:, 0] - 1), np.abs(2 * u[:, 1] - 1)
+        u = u[np.abs(a - b) > 1e-3]
+    ratio = validate.jacobian_ratio(case.forward, case.pdf, u)
+    assert np.all(np.isfinite(ratio))
+    assert np.max(np.abs(ratio - 1)) <= 2e-5, f"worst {np.max(np.abs(ratio - 1)):.3g}"
+
+
 def test_chi2_suite_size_and_level():
     """The Sidak level is what the docstring says, over every chi-square test above."""
     m = len(CHI2_CASES)

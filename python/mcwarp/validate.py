@@ -67,6 +67,10 @@ Pdf normalisation (:func:`pdf_integral`)
     density leaking beyond its support shows up), with an error estimate, by the same
     cubature: polar coordinates on the disk, ``t = exp(v)`` on the sphere.
 
+Jacobian consistency (:func:`jacobian_ratio`)
+    ``pdf(forward(u)) * |det J(u)|`` by central differences in float64, 1 for a pdf that is
+    the density of the map, checked point by point and without any histogram.
+
 Round trips (:func:`round_trip`)
     ``max |inverse(forward(u)) - u|`` per sample, with periodic coordinates compared on
     the circle.
@@ -104,6 +108,7 @@ __all__ = [
     "Chi2Result",
     "Domain",
     "chi2_test",
+    "jacobian_ratio",
     "pdf_integral",
     "plot_chi2",
     "round_trip",
@@ -1005,6 +1010,34 @@ def pdf_integral(pdf, domain, *, rtol=1e-6, t_min=1e-30, breaks=()):
 
 
 # --------------------------------------------------------------------------- round trips
+
+def jacobian_ratio(forward, pdf, u, *, h=1e-6):
+    """``pdf(forward(u)) * |det J(u)|`` per sample: 1 wherever the pdf is the density of
+    the warp, checked without any histogram.
+
+    ``J`` is the Jacobian of ``forward`` from the unit square to the measure of its
+    target, by central differences of step ``h`` in float64: for planar points (``(n,
+    2)`` results) the determinant of the 2 x 2 matrix, for directions (``(n, 3)``) the
+    area element ``|dw/du0 x dw/du1|`` per unit solid angle.  Pick u at least ``h`` away
+    from the edges of [0, 1]^2 and from places where the map is not differentiable (the
+    concentric map's diagonals); the truncation error is O(h^2).
+    """
+    u = np.asarray(u, dtype=np.float64)
+    if u.ndim != 2 or u.shape[1] != 2:
+        raise ValueError(f"u must have shape (n, 2), got {u.shape}")
+    if not (np.all(u - h >= 0) and np.all(u + h <= 1)):
+        raise ValueError("u must lie at least h inside [0, 1]^2")
+    e0, e1 = np.array([h, 0.0]), np.array([0.0, h])
+    d0 = (np.asarray(forward(u + e0), np.float64) - np.asarray(forward(u - e0), np.float64)) / (2 * h)
+    d1 = (np.asarray(forward(u + e1), np.float64) - np.asarray(forward(u - e1), np.float64)) / (2 * h)
+    if d0.shape[1] == 2:
+        det = np.abs(d0[:, 0] * d1[:, 1] - d0[:, 1] * d1[:, 0])
+    elif d0.shape[1] == 3:
+        det = np.linalg.norm(np.cross(d0, d1), axis=1)
+    else:
+        raise ValueError(f"forward must return (n, 2) or (n, 3) points, got {d0.shape}")
+    return np.asarray(pdf(np.asarray(forward(u), np.float64)), np.float64) * det
+
 
 def round_trip(forward, inverse, u, *, periodic=()):
     """Per-sample ``max_k |inverse(forward(u))[:, k] - u[:, k]|``.
