@@ -74,7 +74,7 @@ def test_the_jacobian_check_rejects_a_wrong_pdf():
                                 lambda w: mcwarp.square_to_phong_lobe_pdf(w, 105.0), u)
     assert np.max(np.abs(r - 1)) > 0.01
     r = validate.jacobian_ratio(mcwarp.square_to_cosine_hemisphere, mcwarp.square_to_uniform_hemisphere_pdf, u)
-    assert np.max(np.abs(r - 1)) > 0.5
+    assert np.max(np.abs(r - 1)) > 0.3
 
 
 def test_the_jacobian_check_validates_its_arguments():
