@@ -9,11 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._core import PARAMS, _param_value, as_real_array, check_out, raise_status
+from ._core import _TAGS, PARAMS, _param_value, as_real_array, check_out, raise_status
 from ._mcwarp import ffi, lib
-
-_CTYPE = {np.dtype(np.float32): ("f32", "float"), np.dtype(np.float64): ("f64", "double")}
-
 
 def _rotate(kind, v, axis, out, dtype):
     fname = f"frame_{kind}"
@@ -21,7 +18,7 @@ def _rotate(kind, v, axis, out, dtype):
     if a.ndim == 0 or a.shape[-1] != 3:
         raise ValueError(f"{fname}: v must have shape (..., 3), got {a.shape}")
     res = check_out(out, a.shape, a.dtype, fname)
-    tag, ctype = _CTYPE[a.dtype]
+    tag, ctype = _TAGS[a.dtype]
     ax, keep = _param_value(PARAMS["axis"], axis, fname, a.dtype, ctype)
     status = getattr(lib, f"mcw_frame_{kind}_{tag}_n")(
         a.size // 3, ffi.cast(ctype + " *", ffi.from_buffer(a)), ax,
