@@ -7,7 +7,6 @@ Revisited", JCGT 6(1), 2017, which stays orthonormal for axes at (or within 1e-8
 """
 from __future__ import annotations
 
-import numpy as np
 
 from ._core import _TAGS, PARAMS, _param_value, as_real_array, check_out, raise_status
 from ._mcwarp import ffi, lib
