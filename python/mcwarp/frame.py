@@ -11,6 +11,7 @@ from __future__ import annotations
 from ._core import _TAGS, PARAMS, _param_value, as_real_array, check_out, raise_status
 from ._mcwarp import ffi, lib
 
+
 def _rotate(kind, v, axis, out, dtype):
     fname = f"frame_{kind}"
     a = as_real_array(v, "v", fname, dtype)
