@@ -13,13 +13,18 @@
 #define MCW_HAVE_COSINE 1
 #define MCW_HAVE_PHONG 1
 #define MCW_HAVE_CONE 1
+#define MCW_HAVE_PROFILE 1
+#define MCW_HAVE_TRIANGLE 1
+#define MCW_HAVE_RECTANGLE 1
+#define MCW_HAVE_VMF 1
+#define MCW_HAVE_HG 1
 #endif
 
 #define MCW__PNAME(name, size) #name " "
 #define MCW__PSIZE(name, size) #size " "
 #define MCW__PCOUNT(name, size) +1
-#define MCW__ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc) \
-    {#stem, #stem "_pdf", has_inv ? #inverse : NULL, #module, #measure, #domain, doc,        \
+#define MCW__ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc, ref) \
+    {#stem, #stem "_pdf", has_inv ? #inverse : NULL, #module, #measure, #domain, doc, ref,        \
      din, dout, 0 params(MCW__PCOUNT), "" params(MCW__PNAME), "" params(MCW__PSIZE)},
 
 static const mcw_registry_entry mcw__registry[] = {
@@ -38,7 +43,22 @@ static const mcw_registry_entry mcw__registry[] = {
 #if defined(MCW_HAVE_CONE) && MCW_HAVE_CONE
     MCW_REGISTRY_CONE(MCW__ENTRY)
 #endif
-    {NULL, NULL, NULL, NULL, NULL, NULL, NULL, 0, 0, 0, NULL, NULL} /* sentinel */
+#if defined(MCW_HAVE_PROFILE) && MCW_HAVE_PROFILE
+    MCW_REGISTRY_PROFILE(MCW__ENTRY)
+#endif
+#if defined(MCW_HAVE_TRIANGLE) && MCW_HAVE_TRIANGLE
+    MCW_REGISTRY_TRIANGLE(MCW__ENTRY)
+#endif
+#if defined(MCW_HAVE_RECTANGLE) && MCW_HAVE_RECTANGLE
+    MCW_REGISTRY_RECTANGLE(MCW__ENTRY)
+#endif
+#if defined(MCW_HAVE_VMF) && MCW_HAVE_VMF
+    MCW_REGISTRY_VMF(MCW__ENTRY)
+#endif
+#if defined(MCW_HAVE_HG) && MCW_HAVE_HG
+    MCW_REGISTRY_HG(MCW__ENTRY)
+#endif
+    {NULL, NULL, NULL, NULL, NULL, NULL, NULL, NULL, 0, 0, 0, NULL, NULL} /* sentinel */
 };
 
 size_t mcw_registry_size(void) {
@@ -49,7 +69,7 @@ const mcw_registry_entry *mcw_registry_get(size_t i) {
     return i < mcw_registry_size() ? &mcw__registry[i] : NULL;
 }
 
-#define MCW__PINFO(id, name, size, range) {id, #name, size, range},
+#define MCW__PINFO(id, name, size, shape, dflt, range) {id, #name, size, shape, dflt, range},
 static const mcw_param_info mcw__params[] = {MCW_PARAMS(MCW__PINFO)};
 
 size_t mcw_param_count(void) {

@@ -125,10 +125,12 @@ def test_parameter_type_and_count_errors():
         mcwarp.square_to_phong_lobe(U, True)
     with pytest.raises(ValueError, match=r"axis must have shape \(3,\), got \(2,\)"):
         mcwarp.square_to_phong_lobe_axis(U, 1.0, (0.0, 1.0))
-    with pytest.raises(TypeError, match="takes u and exponent"):
+    with pytest.raises(TypeError, match="missing 1 required positional argument: 'exponent'"):
         mcwarp.square_to_phong_lobe(U)
-    with pytest.raises(TypeError, match="takes u and no parameters"):
+    with pytest.raises(TypeError, match="takes 1 positional argument but 2 were given"):
         mcwarp.square_to_uniform_disk(U, 3.0)
+    with pytest.raises(TypeError, match="unexpected keyword argument 'n'"):
+        mcwarp.square_to_phong_lobe(U, n=3.0)
 
 
 def test_axis_is_normalised_and_numpy_scalars_accepted():

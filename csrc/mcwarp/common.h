@@ -23,6 +23,8 @@
     typedef struct mcw_vec2_##tag { T x, y; } mcw_vec2_##tag;                          \
     /** A point in space (a direction on the unit sphere). */                          \
     typedef struct mcw_vec3_##tag { T x, y, z; } mcw_vec3_##tag;                       \
+    /** Four reals (e.g. the corner values of a bilinear patch). */                    \
+    typedef struct mcw_vec4_##tag { T x, y, z, w; } mcw_vec4_##tag;                    \
     /** An orthonormal frame: tangent s, bitangent t, normal n (right-handed). */      \
     typedef struct mcw_frame_##tag { mcw_vec3_##tag s, t, n; } mcw_frame_##tag;
 MCW__DEFINE_TYPES(float, f32)

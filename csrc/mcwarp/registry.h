@@ -8,66 +8,131 @@
  * here; nothing else is kept by hand.  This file has no includes, so the cffi build can
  * expand it with the bare preprocessor.
  *
- * X(stem, module, dim_in, dim_out, params, has_inverse, inverse, measure, domain, doc)
+ * X(stem, module, dim_in, dim_out, params, has_inverse, inverse, measure, domain, doc, ref)
  *   stem      forward map; the pdf is <stem>_pdf, functions are mcw_<name>_f32/_f64 (scalar,
  *             static inline) and mcw_<name>_f32_n/_f64_n (batch, compiled)
  *   module    the header mcwarp/<module>.h and source csrc/<module>.c it lives in
  *   dim_in    dimension of the uniform sample u; dim_out of the warped point
  *   params    MCW_P_* list of shape parameters, in call order after the point
  *   has_inverse 1 or 0; inverse is the stem of the inverse map (ignored when 0)
- *   measure   area | solid_angle: the measure the pdf is a density in
- *   domain    disk | sphere | hemisphere | square | interval: where points land
+ *   measure   length | area | solid_angle: the measure the pdf is a density in
+ *   domain    where points land: interval [0, 1], symmetric_interval [-1, 1], half_line
+ *             [0, x_max], line (the real line), square [0, 1]^2, symmetric_square
+ *             [-1, 1]^2, plane, disk, triangle (barycentric: the reference triangle
+ *             b0, b1 >= 0, b0 + b1 <= 1), triangle_3d (a triangle in space), sphere,
+ *             hemisphere (z > 0)
  *   doc       one line: what it samples
+ *   ref       the source of the formulas (paper or book, with section)
  */
 #ifndef MCWARP_REGISTRY_H
 #define MCWARP_REGISTRY_H
 
-/* Shape parameters: P(id, name, size, range).  The id makes the status code of a
- * parameter error (MCW_ERR_PARAM - id); size 1 is a scalar, 3 a vector. */
+/* Shape parameters: P(id, name, size, shape, default, range).  The id makes the status
+ * code of a parameter error (MCW_ERR_PARAM - id); size is the number of reals (1 is a
+ * scalar, passed by value; larger ones are passed as `const T *`); shape is how Python
+ * takes it ("" scalar, "3" a vector, "3x3" three points); default is the value a Python
+ * caller may omit ("" when required, "inf" ...); range says what is valid. */
 #define MCW_PARAMS(P)                                                                  \
-    P(0, exponent, 1, "finite and >= 0 (0 gives the uniform hemisphere)")              \
-    P(1, axis, 3, "three finite numbers, not all zero (normalised once per call)")    \
-    P(2, half_angle, 1, "in radians, 0 < half_angle <= pi")                           \
-    P(3, one_minus_cos, 1, "1 - cos(half-angle), 0 < one_minus_cos <= 2")
+    P(0, exponent, 1, "", "", "finite and >= 0 (0 gives the uniform hemisphere)")      \
+    P(1, axis, 3, "3", "", "three finite numbers, not all zero (normalised once per call)") \
+    P(2, half_angle, 1, "", "", "in radians, 0 < half_angle <= pi")                    \
+    P(3, one_minus_cos, 1, "", "", "1 - cos(half-angle), 0 < one_minus_cos <= 2")      \
+    P(4, ends, 2, "2", "", "the density at 0 and at 1: finite, >= 0, not both 0")      \
+    P(5, corners, 4, "4", "",                                                          \
+      "the density at (0,0), (1,0), (0,1), (1,1): finite, >= 0, not all 0")            \
+    P(6, rate, 1, "", "", "finite and > 0")                                            \
+    P(7, x_max, 1, "", "inf", "truncation point, > 0 (inf: no truncation)")            \
+    P(8, vertices, 9, "3x3", "", "three finite points p0, p1, p2, not collinear")      \
+    P(9, triangle, 9, "3x3", "",                                                       \
+      "three finite vertices relative to the viewpoint, spanning a solid angle > 0")   \
+    P(10, rectangle, 9, "3x3", "",                                                     \
+      "corner, edge_x, edge_y relative to the viewpoint: finite, edges non-zero and "  \
+      "perpendicular, spanning a solid angle > 0")                                     \
+    P(11, kappa, 1, "", "", "concentration, finite and >= 0 (0 gives the uniform sphere)") \
+    P(12, g, 1, "", "", "mean cosine, -1 < g < 1 (g > 0 scatters forward, towards the axis)")
+
+/* The C type a parameter has in the scalar (inline) API, inside a precision context;
+ * the batch kernels' validator mcw__param_<name>(in, &out) turns the batch argument
+ * (a value, or `const T *`) into it, and returns nonzero when it is out of range. */
+#define MCW__PTYPE_exponent MCW_T
+#define MCW__PTYPE_axis MCW_VEC3
+#define MCW__PTYPE_half_angle MCW_T
+#define MCW__PTYPE_one_minus_cos MCW_T
+#define MCW__PTYPE_ends MCW_VEC2
+#define MCW__PTYPE_corners MCW_VEC4
+#define MCW__PTYPE_rate MCW_T
+#define MCW__PTYPE_x_max MCW_T
+#define MCW__PTYPE_vertices MCW_FN(mcw_triangle)
+#define MCW__PTYPE_triangle MCW_FN(mcw_spherical_triangle)
+#define MCW__PTYPE_rectangle MCW_FN(mcw_spherical_rectangle)
+#define MCW__PTYPE_kappa MCW_T
+#define MCW__PTYPE_g MCW_T
 
 /* Parameter lists of the warps: PL(name, size) for each parameter, in order. */
 #define MCW_P_NONE(PL)
 #define MCW_P_EXPONENT(PL) PL(exponent, 1)
 #define MCW_P_EXPONENT_AXIS(PL) PL(exponent, 1) PL(axis, 3)
 #define MCW_P_HALF_ANGLE(PL) PL(half_angle, 1)
+#define MCW_P_HALF_ANGLE_AXIS(PL) PL(half_angle, 1) PL(axis, 3)
 #define MCW_P_ONE_MINUS_COS(PL) PL(one_minus_cos, 1)
+#define MCW_P_ONE_MINUS_COS_AXIS(PL) PL(one_minus_cos, 1) PL(axis, 3)
+#define MCW_P_ENDS(PL) PL(ends, 2)
+#define MCW_P_CORNERS(PL) PL(corners, 4)
+#define MCW_P_RATE_X_MAX(PL) PL(rate, 1) PL(x_max, 1)
+#define MCW_P_VERTICES(PL) PL(vertices, 9)
+#define MCW_P_TRIANGLE(PL) PL(triangle, 9)
+#define MCW_P_RECTANGLE(PL) PL(rectangle, 9)
+#define MCW_P_KAPPA(PL) PL(kappa, 1)
+#define MCW_P_KAPPA_AXIS(PL) PL(kappa, 1) PL(axis, 3)
+#define MCW_P_G(PL) PL(g, 1)
+#define MCW_P_G_AXIS(PL) PL(g, 1) PL(axis, 3)
 
 #define MCW_REGISTRY_DISK(X)                                                           \
-    X(square_to_uniform_disk, disk, 2, 2, MCW_P_NONE, 1, uniform_disk_to_square, area,   \
-      disk, "uniform point on the unit disk, polar map (r = sqrt(u0))")                 \
-    X(square_to_uniform_disk_concentric, disk, 2, 2, MCW_P_NONE, 1,                      \
-      uniform_disk_to_square_concentric, area, disk,                                     \
-      "uniform point on the unit disk, Shirley-Chiu concentric map")
+    X(square_to_uniform_disk, disk, 2, 2, MCW_P_NONE, 1, uniform_disk_to_square, area, \
+      disk, "uniform point on the unit disk, polar map (r = sqrt(u0))",                \
+      "PBRT-v4, Pharr, Jakob & Humphreys 2023, Sec. A.5.1")                            \
+    X(square_to_uniform_disk_concentric, disk, 2, 2, MCW_P_NONE, 1,                    \
+      uniform_disk_to_square_concentric, area, disk,                                   \
+      "uniform point on the unit disk, Shirley-Chiu concentric map",                   \
+      "P. Shirley, K. Chiu, A Low Distortion Map Between Disk and Square, JGT 2(3), 1997")
 
 #define MCW_REGISTRY_SPHERE(X)                                                         \
-    X(square_to_uniform_sphere, sphere, 2, 3, MCW_P_NONE, 1, uniform_sphere_to_square,   \
-      solid_angle, sphere, "uniform direction on the unit sphere")                      \
-    X(square_to_uniform_hemisphere, sphere, 2, 3, MCW_P_NONE, 1,                         \
-      uniform_hemisphere_to_square, solid_angle, hemisphere,                             \
-      "uniform direction on the upper hemisphere z > 0")
+    X(square_to_uniform_sphere, sphere, 2, 3, MCW_P_NONE, 1, uniform_sphere_to_square, \
+      solid_angle, sphere, "uniform direction on the unit sphere",                     \
+      "PBRT-v4, Sec. A.5.2 (Archimedes' hat-box theorem)")                             \
+    X(square_to_uniform_hemisphere, sphere, 2, 3, MCW_P_NONE, 1,                       \
+      uniform_hemisphere_to_square, solid_angle, hemisphere,                           \
+      "uniform direction on the upper hemisphere z > 0",                               \
+      "PBRT-v4, Sec. A.5.2")
 
 #define MCW_REGISTRY_COSINE(X)                                                         \
-    X(square_to_cosine_hemisphere, cosine, 2, 3, MCW_P_NONE, 1,                          \
-      cosine_hemisphere_to_square, solid_angle, hemisphere,                              \
-      "cosine-weighted direction on the upper hemisphere (Malley's method)")
+    X(square_to_cosine_hemisphere, cosine, 2, 3, MCW_P_NONE, 1,                        \
+      cosine_hemisphere_to_square, solid_angle, hemisphere,                            \
+      "cosine-weighted direction on the upper hemisphere (Malley's method)",           \
+      "PBRT-v4, Sec. A.5.3 (Malley's method on the Shirley-Chiu concentric map)")
 
 #define MCW_REGISTRY_PHONG(X)                                                          \
-    X(square_to_phong_lobe, phong, 2, 3, MCW_P_EXPONENT, 1, phong_lobe_to_square,        \
-      solid_angle, hemisphere, "direction from the normalised Phong lobe cos^n about +z") \
-    X(square_to_phong_lobe_axis, phong, 2, 3, MCW_P_EXPONENT_AXIS, 1,                    \
-      phong_lobe_axis_to_square, solid_angle, sphere,                                    \
-      "direction from the normalised Phong lobe cos^n about a given axis")
+    X(square_to_phong_lobe, phong, 2, 3, MCW_P_EXPONENT, 1, phong_lobe_to_square,      \
+      solid_angle, hemisphere, "direction from the normalised Phong lobe cos^n about +z", \
+      "E. Lafortune, Y. Willems, Using the Modified Phong Reflectance Model for Physically Based Rendering, 1994") \
+    X(square_to_phong_lobe_axis, phong, 2, 3, MCW_P_EXPONENT_AXIS, 1,                  \
+      phong_lobe_axis_to_square, solid_angle, sphere,                                  \
+      "direction from the normalised Phong lobe cos^n about a given axis",             \
+      "Lafortune & Willems 1994; frame of T. Duff et al., Building an Orthonormal Basis, Revisited, JCGT 6(1), 2017")
 
 #define MCW_REGISTRY_CONE(X)                                                           \
-    X(square_to_uniform_cone, cone, 2, 3, MCW_P_HALF_ANGLE, 1, uniform_cone_to_square,   \
-      solid_angle, sphere, "uniform direction in a cone (spherical cap) about +z")         \
-    X(square_to_uniform_cap, cone, 2, 3, MCW_P_ONE_MINUS_COS, 1, uniform_cap_to_square,   \
-      solid_angle, sphere, "uniform direction in the cap 1 - cos(theta) <= t_max about +z")
+    X(square_to_uniform_cone, cone, 2, 3, MCW_P_HALF_ANGLE, 1, uniform_cone_to_square, \
+      solid_angle, sphere, "uniform direction in a cone (spherical cap) about +z",     \
+      "PBRT-v4, Sec. A.5.4 (SampleUniformCone), written in 1 - cos")                   \
+    X(square_to_uniform_cap, cone, 2, 3, MCW_P_ONE_MINUS_COS, 1, uniform_cap_to_square, \
+      solid_angle, sphere, "uniform direction in the cap 1 - cos(theta) <= t_max about +z", \
+      "PBRT-v4, Sec. A.5.4 (SampleUniformCone), written in 1 - cos")
+
+#define MCW_REGISTRY_PROFILE(X)
+#define MCW_REGISTRY_TRIANGLE(X)
+#define MCW_REGISTRY_RECTANGLE(X)
+#define MCW_REGISTRY_VMF(X)
+#define MCW_REGISTRY_HG(X)
 
 /* The whole registry, module by module. */
 #define MCW_REGISTRY(X)                                                                \
@@ -75,10 +140,15 @@
     MCW_REGISTRY_SPHERE(X)                                                             \
     MCW_REGISTRY_COSINE(X)                                                             \
     MCW_REGISTRY_PHONG(X)                                                              \
-    MCW_REGISTRY_CONE(X)
+    MCW_REGISTRY_CONE(X)                                                               \
+    MCW_REGISTRY_PROFILE(X)                                                            \
+    MCW_REGISTRY_TRIANGLE(X)                                                           \
+    MCW_REGISTRY_RECTANGLE(X)                                                          \
+    MCW_REGISTRY_VMF(X)                                                                \
+    MCW_REGISTRY_HG(X)
 
 /* Parameter ids as enum constants, MCW__PID_<name>. */
-#define MCW__PID_ENUM(id, name, size, range) MCW__PID_##name = id,
+#define MCW__PID_ENUM(id, name, size, shape, dflt, range) MCW__PID_##name = id,
 enum mcw__param_id { MCW_PARAMS(MCW__PID_ENUM) MCW__PID_COUNT };
 #undef MCW__PID_ENUM
 
@@ -88,20 +158,24 @@ typedef struct mcw_registry_entry {
     const char *pdf;         /* its density, "<stem>_pdf" */
     const char *inverse;     /* the inverse map's stem, or NULL if there is none */
     const char *module;      /* "cosine": mcwarp/cosine.h, csrc/cosine.c */
-    const char *measure;     /* "area" or "solid_angle" */
-    const char *domain;      /* "disk", "sphere", "hemisphere", "square", "interval" */
+    const char *measure;     /* "length", "area" or "solid_angle" */
+    const char *domain;      /* where points land, e.g. "disk", "sphere", "line" (see above) */
     const char *doc;         /* one line: what it samples */
+    const char *ref;         /* the source of its formulas */
     int dim_in, dim_out;     /* dimension of u and of the warped point */
     int n_params;            /* number of shape parameters */
     const char *param_names; /* space-separated, in call order, e.g. "exponent axis" */
     const char *param_sizes; /* space-separated sizes, e.g. "1 3" */
 } mcw_registry_entry;
 
-/** One shape parameter: its id (status code MCW_ERR_PARAM - id), size and valid range. */
+/** One shape parameter: its id (status code MCW_ERR_PARAM - id), size, Python shape,
+ *  default ("" if required) and valid range. */
 typedef struct mcw_param_info {
     int id;
     const char *name;
     int size;
+    const char *shape;
+    const char *default_value;
     const char *range;
 } mcw_param_info;
 

@@ -9,6 +9,8 @@ output and maps status codes to exceptions.
 from __future__ import annotations
 
 import dataclasses
+import inspect
+import math
 import numbers
 import operator
 
@@ -17,13 +19,20 @@ import numpy as np
 from ._mcwarp import ffi, lib
 
 _TAGS = {np.dtype(np.float32): ("f32", "float"), np.dtype(np.float64): ("f64", "double")}
-_MEASURES = {"area": "per unit area", "solid_angle": "per unit solid angle"}
+_MEASURES = {"length": "per unit length", "area": "per unit area", "solid_angle": "per unit solid angle"}
 _DOMAINS = {
+    "interval": "the unit interval [0, 1]",
+    "symmetric_interval": "the interval [-1, 1]",
+    "half_line": "[0, x_max] (the half-line [0, inf) when untruncated)",
+    "line": "the real line",
+    "square": "the unit square [0, 1]^2",
+    "symmetric_square": "the square [-1, 1]^2",
+    "plane": "the plane",
     "disk": "the unit disk",
+    "triangle": "the reference triangle b0, b1 >= 0, b0 + b1 <= 1 (barycentric coordinates)",
+    "triangle_3d": "the triangle with the given vertices",
     "sphere": "the unit sphere",
     "hemisphere": "the upper unit hemisphere z > 0",
-    "square": "the unit square",
-    "interval": "the unit interval",
 }
 
 
@@ -31,21 +40,35 @@ def _string(p):
     return ffi.string(p).decode() if p != ffi.NULL else None
 
 
+_NO_DEFAULT = inspect.Parameter.empty
+
+
 @dataclasses.dataclass(frozen=True)
 class Param:
-    """A shape parameter as the C registry describes it (``MCW_PARAMS``)."""
+    """A shape parameter as the C registry describes it (``MCW_PARAMS``).
+
+    ``shape`` is what Python takes: ``()`` for a scalar, ``(3,)`` for a vector, ``(3, 3)``
+    for three points; ``default`` the value used when a caller omits it (or
+    ``inspect.Parameter.empty`` when it is required)."""
 
     id: int
     name: str
     size: int
     range: str
+    shape: tuple = ()
+    default: object = _NO_DEFAULT
 
 
 def _read_params():
     out = {}
     for i in range(lib.mcw_param_count()):
         p = lib.mcw_param_get(i)
-        out[_string(p.name)] = Param(p.id, _string(p.name), p.size, _string(p.range))
+        text = _string(p.shape) or ""
+        shape = tuple(int(k) for k in text.split("x")) if text else ()
+        dflt = _string(p.default_value) or ""
+        default = float(dflt) if dflt else _NO_DEFAULT
+        assert math.prod(shape) == p.size, "registry parameter shape and size disagree"
+        out[_string(p.name)] = Param(p.id, _string(p.name), p.size, _string(p.range), shape, default)
     return out
 
 
@@ -67,6 +90,7 @@ class Warp:
     measure: str
     domain: str
     doc: str
+    ref: str
     dim_in: int
     dim_out: int
     params: tuple
@@ -82,7 +106,8 @@ class Warp:
 def as_real_array(x, name, fname, dtype=None):
     """``x`` as a C-contiguous float32/float64 array (float32 stays float32).
 
-    Integers and bools become float64 and float16 becomes float32; anything else
+    Integers and bools become float64, float16 becomes float32 and byte-swapped
+    float32/float64 (``'>f8'`` on a little-endian machine) the native type; anything else
     (complex, object, strings, long double) is refused with a TypeError naming the
     argument, rather than converted with a silent loss.
     """
@@ -93,8 +118,9 @@ def as_real_array(x, name, fname, dtype=None):
     arr = np.asarray(x)
     if dtype is None:
         kind = arr.dtype.kind
-        if arr.dtype in _TAGS:
-            dt = arr.dtype
+        native = arr.dtype.newbyteorder("=") if kind == "f" else arr.dtype
+        if native in _TAGS:
+            dt = native  # float32/float64 of either byte order: converted without loss
         elif kind in "biu":
             dt = np.dtype(np.float64)
         elif arr.dtype == np.float16:
@@ -136,9 +162,9 @@ def _param_value(param, value, fname, dtype, ctype):
     arr = np.asarray(value)
     if arr.dtype.kind not in "iuf":
         raise TypeError(f"{fname}: {param.name} must be {param.size} real numbers, got dtype {arr.dtype}")
-    if arr.shape != (param.size,):
-        raise ValueError(f"{fname}: {param.name} must have shape ({param.size},), got {arr.shape}")
-    arr = np.ascontiguousarray(arr, dtype=dtype)
+    if arr.shape != param.shape:
+        raise ValueError(f"{fname}: {param.name} must have shape {param.shape}, got {arr.shape}")
+    arr = np.ascontiguousarray(arr, dtype=dtype).ravel()
     return ffi.cast(ctype + " *", ffi.from_buffer(arr)), arr
 
 
@@ -174,31 +200,35 @@ def _bad_x(name):
 
 
 def _make_function(warp, kind):
-    """The numpy function for one of a warp's three batch entries."""
+    """The numpy function for one of a warp's three batch entries.
+
+    The function is generated as Python source with the warp's own parameter list
+    (``def square_to_phong_lobe(u, exponent, *, out=None, dtype=None)``), so that
+    ``inspect.signature``, ``help()`` and editors see the parameters, keywords work, and
+    Python's own argument handling reports a missing or unexpected one."""
     if kind == "forward":
         cname, pyname, dim_a, dim_b = warp.stem, warp.stem, warp.dim_in, warp.dim_out
         argname, bad = "u", _bad_u
     elif kind == "pdf":
         cname, pyname, dim_a, dim_b = warp.pdf_name, warp.pdf_name, warp.dim_out, 1
-        argname, bad = ("p" if warp.measure == "area" else "w"), None
+        argname, bad = _point_name(warp), None
     else:
         cname, pyname, dim_a, dim_b = warp.inverse_name, warp.inverse_name, warp.dim_out, warp.dim_in
-        argname, bad = ("p" if warp.measure == "area" else "w"), None
+        argname, bad = _point_name(warp), None
     if bad is None:
         bad = _bad_x(argname)
     kernels = {dt: getattr(lib, f"mcw_{cname}_{tag}_n") for dt, (tag, _) in _TAGS.items()}
     ctypes = {dt: ctype for dt, (_, ctype) in _TAGS.items()}
     params = warp.params
-    nparams = len(params)
 
-    def function(x, *args, out=None, dtype=None):
-        if len(args) != nparams:
-            names = ", ".join(p.name for p in params) or "no parameters"
-            raise TypeError(f"{pyname}() takes {argname} and {names}; got {len(args)} parameter(s)")
+    def implementation(x, args, out, dtype):
         a = as_real_array(x, argname, pyname, dtype)
-        if a.ndim == 0 or a.shape[-1] != dim_a:
+        if dim_a == 1:  # 1-D points: every element is one point, like a ufunc
+            lead = a.shape
+        elif a.ndim == 0 or a.shape[-1] != dim_a:
             raise ValueError(f"{pyname}: {argname} must have shape (..., {dim_a}), got {a.shape}")
-        lead = a.shape[:-1]
+        else:
+            lead = a.shape[:-1]
         shape = lead if dim_b == 1 else lead + (dim_b,)
         res = check_out(out, shape, a.dtype, pyname)
         ctype = ctypes[a.dtype]
@@ -217,7 +247,20 @@ def _make_function(warp, kind):
         raise_status(status, pyname, params, args, lambda: bad(a))
         return res
 
-    function.__name__ = function.__qualname__ = pyname
+    namespace = {"_implementation": implementation}
+    plist = []
+    for i, p in enumerate(params):
+        if p.default is _NO_DEFAULT:
+            plist.append(p.name)
+        else:
+            namespace[f"_default_{i}"] = p.default
+            plist.append(f"{p.name}=_default_{i}")
+    names = "".join(f"{p.name}, " for p in params)
+    source = (f"def {pyname}({argname}, {''.join(q + ', ' for q in plist)}*, out=None, dtype=None):\n"
+              f"    return _implementation({argname}, ({names}), out, dtype)\n")
+    exec(compile(source, f"<mcwarp generated {pyname}>", "exec"), namespace)
+    function = namespace[pyname]
+    function.__qualname__ = pyname
     function.__module__ = "mcwarp"
     function.__doc__ = _docstring(warp, kind, pyname, argname, dim_a, dim_b)
     function.warp = warp
@@ -225,9 +268,13 @@ def _make_function(warp, kind):
     return function
 
 
-def _signature(name, argname, params):
-    extra = "".join(f", {p.name}" for p in params)
-    return f"{name}({argname}{extra}, *, out=None, dtype=None)"
+def _point_name(warp):
+    """The name of a warped point: x (1-D), p (area), w (directions)."""
+    return {"length": "x", "area": "p", "solid_angle": "w"}[warp.measure]
+
+
+def _shape_text(dim):
+    return "(...)" if dim == 1 else f"(..., {dim})"
 
 
 def _docstring(warp, kind, pyname, argname, dim_a, dim_b):
@@ -238,44 +285,44 @@ def _docstring(warp, kind, pyname, argname, dim_a, dim_b):
     if kind == "forward":
         head = f"{warp.doc[0].upper()}{warp.doc[1:]}; density {measure}."
         body = (
-            f"Maps uniform samples u of shape (..., {dim_a}) in [0, 1] to points of shape "
-            f"(..., {dim_b}) on {where}.  The density of the result is "
+            f"Maps uniform samples u of shape {_shape_text(dim_a)} in [0, 1] to points of shape "
+            f"{_shape_text(dim_b)} on {where}.  The density of the result is "
             f"``{warp.pdf_name}`` ({measure})."
         )
-        ret = f"ndarray, shape (..., {dim_b}), the dtype of u"
+        ret = f"ndarray, shape {_shape_text(dim_b)}, the dtype of u"
         raises = "ValueError if u is outside [0, 1] or NaN, or a parameter is out of range."
     elif kind == "pdf":
         head = f"Density {measure} of ``{warp.stem}``: {warp.doc}."
         body = (
-            f"Evaluates the density at points of shape (..., {dim_a}) (any points: it is 0 "
+            f"Evaluates the density at points of shape {_shape_text(dim_a)} (any points: it is 0 "
             f"outside the support, {where}).  Separate from the forward map so that "
             f"multiple importance sampling can evaluate it at other strategies' samples."
         )
         ret = "ndarray, shape (...), the dtype of the input"
         raises = "ValueError if a point is not finite or a parameter is out of range."
     else:
-        head = f"Inverse of ``{warp.stem}``: points back to the unit square."
+        head = f"Inverse of ``{warp.stem}``: points back to the unit {'interval' if dim_b == 1 else 'square'}."
         body = (
-            f"Maps points of shape (..., {dim_a}) on {where} to u of shape (..., {dim_b}) "
+            f"Maps points of shape {_shape_text(dim_a)} on {where} to u of shape {_shape_text(dim_b)} "
             f"in [0, 1 - ulp] (never 1.0), so that ``{pyname}({warp.stem}(u)) == u`` up to "
             f"rounding, away from seams."
         )
-        ret = f"ndarray, shape (..., {dim_b}), the dtype of the input"
+        ret = f"ndarray, shape {_shape_text(dim_b)}, the dtype of the input"
         raises = "ValueError if a point is not finite or a parameter is out of range."
     lines = [
-        _signature(pyname, argname, warp.params),
-        "",
         head,
         "",
         body,
         "",
         "Parameters",
         "----------",
-        f"{argname} : array_like, shape (..., {dim_a})",
+        f"{argname} : array_like, shape {_shape_text(dim_a)}",
         "    float32 stays float32, float64 stays float64; integers become float64.",
     ]
     for p in warp.params:
-        kind_s = "float" if p.size == 1 else f"array_like, shape ({p.size},)"
+        kind_s = "float" if p.size == 1 else f"array_like, shape {p.shape}"
+        if p.default is not _NO_DEFAULT:
+            kind_s += f", default {p.default!r}"
         lines += [f"{p.name} : {kind_s}", f"    {p.range[0].upper()}{p.range[1:]}."]
     lines += [
         "out : ndarray, optional",
@@ -297,6 +344,8 @@ def _docstring(warp, kind, pyname, argname, dim_a, dim_b):
         "",
         "Notes",
         "-----",
+        f"Source: {warp.ref}.",
+        "",
         f"C: ``mcw_{pyname}_f32`` / ``_f64`` (scalar, static inline, ``mcwarp/{warp.module}.h``) "
         f"and ``mcw_{pyname}_f32_n`` / ``_f64_n`` (batch, ``mcwarp/batch.h``).",
     ]
@@ -316,6 +365,7 @@ def _make_warp(entry):
         measure=_string(entry.measure),
         domain=_string(entry.domain),
         doc=_string(entry.doc),
+        ref=_string(entry.ref),
         dim_in=entry.dim_in,
         dim_out=entry.dim_out,
         params=params,

@@ -17,11 +17,16 @@
 #include "mcwarp/disk.h"
 #include "mcwarp/frame.h"
 #include "mcwarp/halton.h"
+#include "mcwarp/hg.h"
 #include "mcwarp/pcg32.h"
 #include "mcwarp/phong.h"
 #include "mcwarp/pointsets.h"
+#include "mcwarp/profile.h"
+#include "mcwarp/rectangle.h"
 #include "mcwarp/sobol.h"
 #include "mcwarp/sphere.h"
+#include "mcwarp/triangle.h"
+#include "mcwarp/vmf.h"
 
 static int passed, failed;
 
@@ -66,104 +71,136 @@ typedef struct {
 
 static results res32, res64;
 
-/* Test parameter values, and out-of-range ones for the status-code checks. */
-static const double test_axis_d[3] = {0.36, 0.48, 0.8};
-static const double bad_axis_d[3] = {0.0, 0.0, 0.0};
-#define TEST_exponent 20.0
-#define TEST_half_angle 0.3
-#define TEST_one_minus_cos 0.05
-#define BAD_exponent (-1.0)
-#define BAD_half_angle 0.0
-#define BAD_one_minus_cos 2.5
+/* Test parameter values (TEST_<name>) and out-of-range ones (BAD_<name>), as initialisers
+ * of `double [size]`: every parameter of MCW_PARAMS has both.  They are instantiated
+ * only inside the test of a warp that takes the parameter. */
+#define TEST_exponent {20.0}
+#define BAD_exponent {-1.0}
+#define TEST_axis {0.36, 0.48, 0.8}
+#define BAD_axis {0.0, 0.0, 0.0}
+#define TEST_half_angle {0.3}
+#define BAD_half_angle {0.0}
+#define TEST_one_minus_cos {0.05}
+#define BAD_one_minus_cos {2.5}
+#define TEST_ends {0.25, 1.5}
+#define BAD_ends {-1.0, 1.0}
+#define TEST_corners {0.5, 2.0, 1.0, 0.25}
+#define BAD_corners {0.0, 0.0, 0.0, 0.0}
+#define TEST_rate {2.0}
+#define BAD_rate {0.0}
+#define TEST_x_max {3.0}
+#define BAD_x_max {-1.0}
+#define TEST_vertices {0.2, -0.1, 1.0, 1.5, 0.3, 0.7, -0.4, 1.1, 0.9}
+#define BAD_vertices {0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0}
+#define TEST_triangle {0.2, -0.1, 1.0, 1.5, 0.3, 0.7, -0.4, 1.1, 0.9}
+#define BAD_triangle {1.0, 0.0, 0.0, 2.0, 0.0, 0.0, 3.0, 0.0, 0.0}
+#define TEST_rectangle {-0.5, -0.3, 1.2, 1.0, 0.0, 0.2, 0.0, 0.8, 0.0}
+#define BAD_rectangle {-0.5, -0.3, 1.2, 0.0, 0.0, 0.0, 0.0, 0.8, 0.0}
+#define TEST_kappa {15.0}
+#define BAD_kappa {-1.0}
+#define TEST_g {0.6}
+#define BAD_g {1.0}
 
 #define MCW__CATT(a, b) MCW__CAT_(a, b)
 
-/* One precision: per-entry test functions generated from the registry. */
-#define TEST_BODY                                                                            \
-    static const MCW_T *MCW_FN(axis_of)(const double *src, MCW_T *dst) {                     \
-        int k;                                                                               \
-        for (k = 0; k < 3; ++k) dst[k] = (MCW_T)src[k];                                      \
-        return dst;                                                                          \
+/* A parameter as the batch API takes it: a value (size 1) or a pointer. */
+#define PVAL_1(buf) (buf)[0]
+#define PVAL_2(buf) (buf)
+#define PVAL_3(buf) (buf)
+#define PVAL_4(buf) (buf)
+#define PVAL_9(buf) (buf)
+
+/* Per-parameter locals of a warp test: the test and bad values in this precision, and
+ * the scalar-API value the validator makes of the test value. */
+#define PLOC(name, size)                                                                     \
+    static const double name##_td[size] = TEST_##name, name##_bd[size] = BAD_##name;         \
+    MCW_T name##_tb[size], name##_bb[size];                                                  \
+    MCW__CATT(MCW__PTYPE_, name) name##_s;
+#define PFILL(name, size)                                                                    \
+    {                                                                                        \
+        int k_;                                                                              \
+        for (k_ = 0; k_ < size; ++k_) {                                                      \
+            name##_tb[k_] = (MCW_T)name##_td[k_];                                            \
+            name##_bb[k_] = (MCW_T)name##_bd[k_];                                            \
+        }                                                                                    \
     }                                                                                        \
-    static MCW_T MCW_FN(test_axis_buf)[3], MCW_FN(bad_axis_buf)[3];                          \
-    static const MCW_T *MCW_FN(test_axis_ptr)(void) {                                        \
-        return MCW_FN(axis_of)(test_axis_d, MCW_FN(test_axis_buf));                          \
-    }                                                                                        \
-    static const MCW_T *MCW_FN(bad_axis_ptr)(void) {                                         \
-        return MCW_FN(axis_of)(bad_axis_d, MCW_FN(bad_axis_buf));                            \
-    }                                                                                        \
-    static MCW_VEC3 MCW_FN(test_axis_vec)(void) {                                            \
-        const MCW_T *a = MCW_FN(test_axis_ptr)();                                            \
-        return MCW_FN(mcw_make_vec3)(a[0], a[1], a[2]);                                      \
-    }
+    check(MCW_FN(mcw__param_##name)(PVAL_##size(name##_bb), &name##_s) != 0,                 \
+          "the bad value of " #name " is refused", wname);                                   \
+    check(MCW_FN(mcw__param_##name)(PVAL_##size(name##_tb), &name##_s) == 0,                 \
+          "the test value of " #name " is valid", wname);
 
 /* Scalar-call and batch-call parameter lists. */
-#define SARG(name, size) , MCW__CATT(SARG_, size)(name)
-#define SARG_1(name) (MCW_T)TEST_##name
-#define SARG_3(name) MCW_FN(test_##name##_vec)()
-#define BARG(name, size) , MCW__CATT(BARG_, size)(name)
-#define BARG_1(name) (MCW_T)TEST_##name
-#define BARG_3(name) MCW_FN(test_##name##_ptr)()
+#define SARG(name, size) , name##_s
+#define BARG(name, size) , PVAL_##size(name##_tb)
 
 /* Store helpers to widen results. */
+#define WIDEN_1(dst, v) ((dst)[0] = (v), (dst)[1] = 0, (dst)[2] = 0)
 #define WIDEN_2(dst, v) ((dst)[0] = (v).x, (dst)[1] = (v).y, (dst)[2] = 0)
 #define WIDEN_3(dst, v) ((dst)[0] = (v).x, (dst)[1] = (v).y, (dst)[2] = (v).z)
 
-#define TEST_ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc)  \
+#define TEST_ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc, ref)  \
     static void MCW_FN(test_##stem)(results *r) {                                            \
         static MCW_T u[NPTS * 2], x[NPTS * dout], p[NPTS], v[NPTS * 2];                      \
         int i, same = 1, finite = 1, positive = 1, same_pdf = 1, same_inv = 1, st;           \
-        const char *name = #stem " (" MCW__CATT(PREC_NAME_, MCW_PREC) ")";                   \
+        const char *wname = #stem " (" MCW__CATT(PREC_NAME_, MCW_PREC) ")";                   \
+        params(PLOC)                                                                         \
+        params(PFILL)                                                                        \
         for (i = 0; i < NPTS; ++i) {                                                         \
-            u[2 * i] = (MCW_T)u_all[i][0];                                                   \
-            u[2 * i + 1] = (MCW_T)u_all[i][1];                                               \
+            u[din * i] = (MCW_T)u_all[i][0];                                                 \
+            if (din == 2) u[din * i + din - 1] = (MCW_T)u_all[i][1];                         \
         }                                                                                    \
         st = MCW_FN_N(mcw_##stem)(NPTS, u params(BARG), x);                                  \
-        check(st == MCW_OK, "forward batch status", name);                                   \
+        check(st == MCW_OK, "forward batch status", wname);                                   \
         st = MCW_FN_N(mcw_##stem##_pdf)(NPTS, x params(BARG), p);                            \
-        check(st == MCW_OK, "pdf batch status", name);                                       \
+        check(st == MCW_OK, "pdf batch status", wname);                                       \
         st = MCW_FN_N(mcw_##inverse)(NPTS, x params(BARG), v);                               \
-        check(st == MCW_OK, "inverse batch status", name);                                   \
+        check(st == MCW_OK, "inverse batch status", wname);                                   \
         for (i = 0; i < NPTS; ++i) {                                                         \
-            MCW__CATT(MCW__VEC_, dout) y = MCW_FN(mcw_##stem)(MCW_FN(mcw__load2)(u + 2 * i) params(SARG)); \
+            MCW__CATT(MCW__VEC_, dout) y =                                                   \
+                MCW_FN(mcw_##stem)(MCW__CATT(MCW__LOAD_, din)(u + din * i) params(SARG));    \
             MCW__CATT(MCW__VEC_, dout) yb = MCW__CATT(MCW__LOAD_, dout)(x + dout * i);       \
             MCW_T q = MCW_FN(mcw_##stem##_pdf)(y params(SARG));                              \
-            MCW_VEC2 back = MCW_FN(mcw_##inverse)(y params(SARG));                           \
+            MCW__CATT(MCW__VEC_, din) back = MCW_FN(mcw_##inverse)(y params(SARG));          \
+            MCW__CATT(MCW__VEC_, din) backb = MCW__CATT(MCW__LOAD_, din)(v + din * i);       \
+            double wb[3];                                                                    \
+            int k;                                                                           \
             same &= memcmp(&y, &yb, sizeof y) == 0;                                          \
             same_pdf &= memcmp(&q, &p[i], sizeof q) == 0;                                    \
-            same_inv &= back.x == v[2 * i] && back.y == v[2 * i + 1];                        \
+            same_inv &= memcmp(&back, &backb, sizeof back) == 0;                             \
             finite &= MCW__CATT(MCW__BADX_, dout)(y) == 0 && isfinite(q);                    \
             positive &= q > 0;                                                               \
             MCW__CATT(WIDEN_, dout)(r->fwd[i], y);                                           \
             r->pdf[i] = q;                                                                   \
-            r->inv[i][0] = back.x;                                                           \
-            r->inv[i][1] = back.y;                                                           \
-            finite &= back.x >= 0 && back.x < 1 && back.y >= 0 && back.y < 1;                \
+            MCW__CATT(WIDEN_, din)(wb, back);                                                \
+            for (k = 0; k < din; ++k) {                                                      \
+                r->inv[i][k] = wb[k];                                                        \
+                finite &= wb[k] >= 0 && wb[k] < 1;                                           \
+            }                                                                                \
         }                                                                                    \
-        check(same, "scalar forward == batch forward (bitwise)", name);                      \
-        check(same_pdf, "scalar pdf == batch pdf (bitwise)", name);                          \
-        check(same_inv, "scalar inverse == batch inverse", name);                            \
-        check(finite, "finite outputs, inverse in [0, 1)", name);                            \
-        check(positive, "pdf > 0 at every produced sample", name);                           \
+        check(same, "scalar forward == batch forward (bitwise)", wname);                      \
+        check(same_pdf, "scalar pdf == batch pdf (bitwise)", wname);                          \
+        check(same_inv, "scalar inverse == batch inverse (bitwise)", wname);                  \
+        check(finite, "finite outputs, inverse in [0, 1)", wname);                            \
+        check(positive, "pdf > 0 at every produced sample", wname);                           \
         /* status codes */                                                                   \
         u[0] = (MCW_T)1.5;                                                                   \
-        check(MCW_FN_N(mcw_##stem)(1, u params(BARG), x) == MCW_ERR_INPUT, "u > 1 flagged", name); \
+        check(MCW_FN_N(mcw_##stem)(1, u params(BARG), x) == MCW_ERR_INPUT, "u > 1 flagged", wname); \
         u[0] = MCW_NAN;                                                                      \
-        check(MCW_FN_N(mcw_##stem)(1, u params(BARG), x) == MCW_ERR_INPUT, "NaN u flagged", name); \
+        check(MCW_FN_N(mcw_##stem)(1, u params(BARG), x) == MCW_ERR_INPUT, "NaN u flagged", wname); \
         x[0] = MCW_NAN;                                                                      \
-        check(MCW_FN_N(mcw_##stem##_pdf)(1, x params(BARG), p) == MCW_ERR_INPUT, "NaN pdf input flagged", name); \
-        check(MCW_FN_N(mcw_##inverse)(1, x params(BARG), v) == MCW_ERR_INPUT, "NaN inverse input flagged", name); \
-        check(MCW_FN_N(mcw_##stem)(1, NULL params(BARG), x) == MCW_ERR_NULL, "NULL input", name); \
-        check(MCW_FN_N(mcw_##stem)(0, NULL params(BARG), NULL) == MCW_OK, "n = 0 with NULL is fine", name); \
+        check(MCW_FN_N(mcw_##stem##_pdf)(1, x params(BARG), p) == MCW_ERR_INPUT, "NaN pdf input flagged", wname); \
+        check(MCW_FN_N(mcw_##inverse)(1, x params(BARG), v) == MCW_ERR_INPUT, "NaN inverse input flagged", wname); \
+        check(MCW_FN_N(mcw_##stem)(1, NULL params(BARG), x) == MCW_ERR_NULL, "NULL input", wname); \
+        check(MCW_FN_N(mcw_##stem)(0, NULL params(BARG), NULL) == MCW_OK, "n = 0 with NULL is fine", wname); \
         {   /* each parameter alone out of range gives MCW_ERR_PARAM - its id */             \
             int ids[] = {params(PARAM_ID) - 1}, k;                                           \
             for (k = 0; ids[k] >= 0; ++k) {                                                  \
                 int which = ids[k];                                                          \
                 u[0] = u[1] = MCW_R(0.5);                                                    \
                 check(MCW_FN_N(mcw_##stem)(1, u params(BADARG), x) == MCW_ERR_PARAM - which,  \
-                      "bad parameter rejected with its status code", name);                  \
+                      "bad parameter rejected with its status code", wname);                  \
                 check(MCW_FN_N(mcw_##stem##_pdf)(1, x params(BADARG), p) == MCW_ERR_PARAM - which, \
-                      "bad parameter rejected by the pdf", name);                            \
+                      "bad parameter rejected by the pdf", wname);                            \
             }                                                                                \
         }                                                                                    \
     }
@@ -171,22 +208,17 @@ static const double bad_axis_d[3] = {0.0, 0.0, 0.0};
 
 /* Argument lists with the parameter of id `which` out of range. */
 #define PARAM_ID(name, size) MCW__PID_##name,
-#define BADARG(name, size) , MCW__CATT(BADARG_, size)(name)
-#define BADARG_1(name) (which == MCW__PID_##name ? (MCW_T)BAD_##name : (MCW_T)TEST_##name)
-#define BADARG_3(name) \
-    (which == MCW__PID_##name ? MCW_FN(bad_##name##_ptr)() : MCW_FN(test_##name##_ptr)())
+#define BADARG(name, size) , (which == MCW__PID_##name ? PVAL_##size(name##_bb) : PVAL_##size(name##_tb))
 
 #define PREC_NAME_32 "f32"
 #define PREC_NAME_64 "f64"
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
-TEST_BODY
 MCW_REGISTRY(TEST_ENTRY)
 #include "mcwarp/impl/prec_end.h"
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
-TEST_BODY
 MCW_REGISTRY(TEST_ENTRY)
 #include "mcwarp/impl/prec_end.h"
 
@@ -199,7 +231,7 @@ static double wrap_dist(double a, double b) {
  * (some float32 ulps of 1; the Phong exponent amplifies u's rounding a little); pdf:
  * relative 1e-4 at points away from the support edge; inverse: absolute 2e-5, with
  * the azimuth compared across its seam. */
-static void compare_precisions(const char *name, int dout) {
+static void compare_precisions(const char *name, int din, int dout) {
     int i, k;
     double worst_f = 0, worst_p = 0, worst_i = 0;
     char what[160];
@@ -214,7 +246,7 @@ static void compare_precisions(const char *name, int dout) {
         }
         rel = fabs(res32.pdf[i] - res64.pdf[i]) / res64.pdf[i];
         if (i < NRAND && rel > worst_p) worst_p = rel;
-        for (k = 0; k < 2; ++k) {
+        for (k = 0; k < din; ++k) {
             /* u.x -> 0 is the pole (or centre) of every map here, where the azimuth is
              * ill-conditioned (|d phi| ~ eps / sin(theta)), and undefined at u.x = 0 */
             double d = wrap_dist(res32.inv[i][k], res64.inv[i][k]);
@@ -230,23 +262,24 @@ static void compare_precisions(const char *name, int dout) {
 }
 
 /* Round trip in float64: inverse(forward(u)) == u (azimuth compared across its seam). */
-static void check_round_trip(const char *name) {
+static void check_round_trip(const char *name, int din) {
     int i;
     double worst = 0;
     char what[128];
     for (i = 0; i < NRAND; ++i) {
-        double d = fmax(fabs(res64.inv[i][0] - u_all[i][0]), wrap_dist(res64.inv[i][1], u_all[i][1]));
+        double d = fabs(res64.inv[i][0] - u_all[i][0]);
+        if (din == 2) d = fmax(d, wrap_dist(res64.inv[i][1], u_all[i][1]));
         if (d > worst) worst = d;
     }
     snprintf(what, sizeof what, "f64 round trip (worst %.3g)", worst);
     check(worst <= 1e-9, what, name);
 }
 
-#define RUN_ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc)   \
+#define RUN_ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc, ref)   \
     test_##stem##_f32(&res32);                                                               \
     test_##stem##_f64(&res64);                                                               \
-    compare_precisions(#stem, dout);                                                         \
-    check_round_trip(#stem);
+    compare_precisions(#stem, din, dout);                                                    \
+    check_round_trip(#stem, din);
 
 /* PCG32 against the reference implementation's demo stream (seed 42, stream 54). */
 static void test_pcg32(void) {

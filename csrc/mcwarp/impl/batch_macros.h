@@ -5,7 +5,7 @@
  *     int mcw_<name>_<f32|f64>_n(size_t n, const T *in, <params>, T *out)
  * with in of n * dim_in (forward) or n * dim_out (pdf, inverse) values, row-major, and
  * out of n * dim_out, n, or n * dim_in values.  Scalar parameters are passed by value,
- * vector parameters as a pointer to 3 values.  The return value is an mcw_status:
+ * vector parameters (2, 3, 4 or 9 values) as a pointer.  The return value is an mcw_status:
  * parameters are checked first (nothing is written if one is out of range), then the
  * pointers; every output is then written, and MCW_ERR_INPUT reports that some input
  * was non-finite (or outside [0, 1] for a forward map).
@@ -37,11 +37,14 @@
 /* A parameter in a batch signature: scalars by value, vectors as const T *. */
 #define MCW__PDECL(name, size) , MCW__CAT(MCW__PDECL_, size)(name)
 #define MCW__PDECL_1(name) MCW_T name
+#define MCW__PDECL_2(name) const MCW_T *name
 #define MCW__PDECL_3(name) const MCW_T *name
+#define MCW__PDECL_4(name) const MCW_T *name
+#define MCW__PDECL_9(name) const MCW_T *name
 
 /* Prototypes of one registry line. */
 #define MCW__PROTO(fname, params) int fname(size_t n, const MCW_T *in params(MCW__PDECL), MCW_T *out)
-#define MCW__PROTOS(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc) \
+#define MCW__PROTOS(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc, ref) \
     MCW__PROTO(MCW_FN_N(mcw_##stem), params);                                                 \
     MCW__PROTO(MCW_FN_N(mcw_##stem##_pdf), params);                                           \
     MCW__CAT(MCW__IF_, has_inv)(MCW__PROTO(MCW_FN_N(mcw_##inverse), params);)
@@ -65,7 +68,7 @@
 /* Kernel bodies: check parameters (converting each to a local name_v), then pointers,
  * then loop over the points calling the scalar inline function. */
 #define MCW__PLOCAL(name, size)                                                              \
-    MCW__CAT(MCW__VEC_, size) name##_v;                                                      \
+    MCW__CAT(MCW__PTYPE_, name) name##_v;                                                    \
     if (MCW_FN(mcw__param_##name)(name, &name##_v)) return MCW_ERR_PARAM - MCW__PID_##name;
 #define MCW__PARG(name, size) , name##_v
 
@@ -85,7 +88,7 @@
         return bad_input ? MCW_ERR_INPUT : MCW_OK;                                           \
     }
 
-#define MCW__KERNELS(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc) \
+#define MCW__KERNELS(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc, ref) \
     MCW__KERNEL(MCW_FN_N(mcw_##stem), din, dout, params, MCW_FN(mcw_##stem), MCW__BADU_)      \
     MCW__KERNEL(MCW_FN_N(mcw_##stem##_pdf), dout, 1, params, MCW_FN(mcw_##stem##_pdf),        \
                 MCW__BADX_)                                                                  \

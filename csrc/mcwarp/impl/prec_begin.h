@@ -6,7 +6,7 @@
  *   MCW_T             the real type (float / double)
  *   MCW_FN(name)      name_f32 / name_f64        MCW_FN_N(name)  name_f32_n / name_f64_n
  *   MCW_R(lit)        a literal of the real type (1.5 -> 1.5f in float32)
- *   MCW_VEC2/3, MCW_FRAME   the vector and frame types of this precision
+ *   MCW_VEC2/3/4, MCW_FRAME   the vector and frame types of this precision
  *   MCW_SQRT, MCW_EXP, ...  the libm functions of this precision
  *   MCW_EPS           machine epsilon (2^-23 / 2^-52)
  *   MCW_ONE_MINUS_EPS the largest value below 1 (1 - 2^-24 / 1 - 2^-53)
@@ -30,6 +30,7 @@
 #define MCW_R(x) x##f
 #define MCW_VEC2 mcw_vec2_f32
 #define MCW_VEC3 mcw_vec3_f32
+#define MCW_VEC4 mcw_vec4_f32
 #define MCW_FRAME mcw_frame_f32
 #define MCW_SQRT sqrtf
 #define MCW_EXP expf
@@ -53,6 +54,7 @@
 #define MCW_R(x) x
 #define MCW_VEC2 mcw_vec2_f64
 #define MCW_VEC3 mcw_vec3_f64
+#define MCW_VEC4 mcw_vec4_f64
 #define MCW_FRAME mcw_frame_f64
 #define MCW_SQRT sqrt
 #define MCW_EXP exp

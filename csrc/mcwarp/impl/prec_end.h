@@ -6,6 +6,7 @@
 #undef MCW_R
 #undef MCW_VEC2
 #undef MCW_VEC3
+#undef MCW_VEC4
 #undef MCW_FRAME
 #undef MCW_SQRT
 #undef MCW_EXP
