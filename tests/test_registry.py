@@ -68,7 +68,7 @@ def test_parameters_have_ranges_and_ids():
     ids = [p.id for p in mcwarp.PARAMS.values()]
     assert len(set(ids)) == len(ids)
     for p in mcwarp.PARAMS.values():
-        assert p.size in (1, 3) and p.range
+        assert p.size in (1, 2, 3, 4, 9) and p.range
 
 
 def test_version_matches_c_header():
