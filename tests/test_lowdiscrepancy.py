@@ -63,6 +63,7 @@ def test_scrambled_halton_is_stratified_at_powers_of_its_bases():
     np.testing.assert_array_equal(np.sort(np.floor(y[:, 0] * 2**10)), np.arange(2**10))
 
 
+@pytest.mark.filterwarnings("ignore:sobol. n = .* is not a power of 2")  # on purpose
 @pytest.mark.parametrize("kind", ["sobol", "halton"])
 def test_counter_based_and_deterministic(kind):
     gen = GEN[kind]
@@ -74,6 +75,7 @@ def test_counter_based_and_deterministic(kind):
     np.testing.assert_allclose(f32, a, rtol=0, atol=2**-23)
 
 
+@pytest.mark.filterwarnings("ignore:sobol. n = .* is not a power of 2")  # on purpose
 @pytest.mark.parametrize("kind", ["sobol", "halton"])
 def test_each_scrambled_point_is_uniform_over_seeds(kind):
     """Owen-type scrambling makes every single point uniform on [0,1)^d: point 5 over
@@ -105,3 +107,14 @@ def test_argument_errors():
         mcwarp.halton(8, 0)
     with pytest.raises(TypeError, match="n must be an integer"):
         mcwarp.halton(2.0, 2)
+
+
+def test_sobol_warns_when_n_is_not_a_power_of_two():
+    """As scipy.stats.qmc.Sobol does: the net property needs n = 2^m."""
+    with pytest.warns(UserWarning, match="not a power of 2"):
+        mcwarp.sobol(100, 2, rng=0)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        mcwarp.sobol(128, 2, rng=0)
+        mcwarp.sobol(0, 2, rng=0)

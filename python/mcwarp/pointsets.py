@@ -8,6 +8,8 @@ same points in every precision (float32 and float64 sets agree to rounding).
 """
 from __future__ import annotations
 
+import warnings
+
 import numpy as np
 
 from ._core import _TAGS, index
@@ -135,9 +137,15 @@ def sobol(n, d, *, scramble=True, rng=None, skip=0, dtype=np.float64):
     2020): the scramble seed is drawn from ``rng`` (a Generator, a seed, or None), and
     point i of a seed is a pure function of (i, seed), so ``sobol(n, d, rng=s, skip=k)``
     equals rows ``k:`` of ``sobol(n + k, d, rng=s)``.  Use n a power of two, and skip a
-    multiple of it, to keep the net property.  C: ``mcw_sobol_f32`` / ``_f64``
+    multiple of it, to keep the net property; other n warn (a ``UserWarning``, as
+    ``scipy.stats.qmc.Sobol`` does).  C: ``mcw_sobol_f32`` / ``_f64``
     (``mcwarp/sobol.h``) and ``mcw_sobol_f32_n`` / ``_f64_n``.
     """
+    count = index(n, "n", "sobol")
+    if count & (count - 1):
+        warnings.warn(f"sobol: n = {count} is not a power of 2, so the points lose the balance "
+                      "(net) properties that make Sobol' points better than random ones",
+                      UserWarning, stacklevel=2)
     return _qmc("sobol", n, d, scramble, rng, skip, dtype, int(lib.MCW_SOBOL_DIMENSIONS))
 
 
