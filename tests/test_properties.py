@@ -7,6 +7,8 @@ a point-space round trip forward(inverse(x)) == x.  The round trip is checked in
 space because it is well conditioned everywhere, also at poles and seams, where u's
 azimuth is not (it is undefined at a pole).
 """
+import math
+
 import numpy as np
 import pytest
 from hypothesis import given
@@ -23,27 +25,14 @@ coordinate = st.sampled_from(EDGES) | st.floats(0.0, 1.0)
 POINT_TOL = {np.float32: 8e-7, np.float64: 2e-15}
 
 
-def on_domain(case, x, dtype):
-    eps = np.finfo(dtype).eps
-    x = x.astype(np.float64)
-    if case.warp.dim_out == 2:
-        return np.sum(x * x) <= 1 + 8 * eps
-    norm_ok = abs(np.sqrt(np.sum(x * x)) - 1) <= 4 * eps
-    c = float(np.dot(x, case.axis))
-    if case.support_t >= 2:
-        return norm_ok
-    t = 1 - c if c <= 0 else float(np.sum(np.cross(x - case.axis, case.axis) ** 2)) / (1 + c)
-    return norm_ok and t <= case.support_t * (1 + 16 * eps) + 4 * eps * (case.support_t >= 1)
-
-
 @pytest.mark.parametrize("dtype", DTYPES, ids=["f32", "f64"])
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
 @given(u0=coordinate, u1=coordinate)
 def test_any_u_gives_a_valid_sample(case, dtype, u0, u1):
-    u = np.array([[u0, u1]], dtype=dtype)
+    u = np.array([u0] if case.warp.dim_in == 1 else [[u0, u1]], dtype=dtype)
     x = case.forward(u)
     assert np.all(np.isfinite(x)), f"forward({u}) = {x}"
-    assert on_domain(case, x[0], dtype), f"forward({u}) = {x} is off the domain"
+    assert np.all(case.contains(x, dtype)), f"forward({u}) = {x} is off the domain"
     p = case.pdf(x)
     assert np.isfinite(p[0]) and p[0] > 0, f"pdf at forward({u}) = {p}"
     v = case.inverse(x)
@@ -54,8 +43,15 @@ def test_any_u_gives_a_valid_sample(case, dtype, u0, u1):
     # Near an edge of the square the maps behave like a square root (the sphere's and
     # the polar disk's poles, the cosine lift's rim): an error e in u (the inverse's
     # rounding, or u = 1 coming back as 1 - ulp) moves the point by about
-    # e / sqrt(d + e) at distance d from the edge.
+    # e / sqrt(d + e) at distance d from the edge.  Points far from the origin (tails of
+    # unbounded warps) hold their coordinates to eps |x|, and where the map stretches u
+    # (density p small) an error e in u moves the point by about e / p (1-D) or
+    # e / sqrt(p) (planar).
     eps = float(np.finfo(dtype).eps)
     d = float(np.min(np.minimum(u, 1 - u)))
     tol = POINT_TOL[dtype] + 4 * eps / np.sqrt(d + eps)
+    if not case.is_direction and case.warp.domain != "disk":
+        scale = max(1.0, float(np.max(np.abs(x.astype(np.float64)))))
+        stretch = 1 / float(p[0]) if case.warp.dim_in == 1 else 1 / math.sqrt(float(p[0]))
+        tol = tol * scale + 4 * eps * max(float(np.max(u)), 2.0**-60) * stretch
     assert err <= tol, f"forward(inverse(x)) - x = {err:.3g} at u = {u}"

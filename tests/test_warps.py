@@ -28,16 +28,17 @@ def seed_of(*parts):
 
 
 def domain_of(case, narrow=True):
-    """Where to bin: planar for disks; a cap about the lobe axis for directions, sized to
-    the support (cones) or to all but 1e-3 of the mass (Phong lobes)."""
-    if case.warp.domain == "disk":
-        return validate.Domain.disk()
+    """Where to bin: the warp's support (cases.Case.support); for directions a cap about the
+    lobe axis, sized to the support (cones, spherical polygons) or to all but 1e-3 of the
+    mass (Phong lobes)."""
+    if not case.is_direction:
+        return case.support
     t = case.lobe_t() if narrow else case.support_t
     return validate.Domain.cap(axis=tuple(case.axis), t_max=min(2.0, t))
 
 
 def sampler_of(case, dtype):
-    return lambda n, rng: case.forward(rng.random((n, 2), dtype=dtype))
+    return lambda n, rng: case.forward(case.uniform(rng, n, dtype))
 
 
 def pdf_of(case, dtype):
@@ -59,21 +60,17 @@ ALPHA_TEST = validate.sidak(ALPHA, len(CHI2_CASES))
 def test_samples_are_finite_on_the_domain_with_positive_pdf(case, dtype):
     rng = np.random.default_rng(seed_of(case.id, dtype.__name__))
     edges = np.array([0.0, 2.0**-24, 0.5, 1 - 2.0**-24, 1.0])
-    u = np.concatenate([rng.random((N_SAMPLES, 2), dtype=dtype),
-                        np.stack(np.meshgrid(edges, edges), -1).reshape(-1, 2).astype(dtype)])
-    x = case.forward(u)
-    assert x.dtype == dtype and x.shape == (len(u), case.warp.dim_out)
-    assert np.all(np.isfinite(x))
-    eps = np.finfo(dtype).eps
-    x64 = x.astype(np.float64)
-    if case.warp.dim_out == 2:
-        assert np.max(np.sum(x64**2, axis=1)) <= 1 + 8 * eps
+    if case.warp.dim_in == 1:
+        u = np.concatenate([case.uniform(rng, N_SAMPLES, dtype), edges.astype(dtype)])
     else:
-        assert np.max(np.abs(np.linalg.norm(x64, axis=1) - 1)) <= 4 * eps
-        c = x64 @ case.axis
-        s2 = np.sum(np.cross(x64 - case.axis, case.axis) ** 2, axis=1)
-        t = np.where(c > 0, s2 / np.maximum(1 + c, 1), 1 - c)
-        assert np.max(t) <= case.support_t * (1 + 16 * eps)
+        u = np.concatenate([case.uniform(rng, N_SAMPLES, dtype),
+                            np.stack(np.meshgrid(edges, edges), -1).reshape(-1, 2).astype(dtype)])
+    x = case.forward(u)
+    shape = (len(u),) if case.warp.dim_out == 1 else (len(u), case.warp.dim_out)
+    assert x.dtype == dtype and x.shape == shape
+    assert np.all(np.isfinite(x))
+    inside = case.contains(x, dtype)
+    assert np.all(inside), f"{np.count_nonzero(~inside)} samples off the support, e.g. {x[~inside][:3]}"
     p = case.pdf(x)
     assert p.dtype == dtype
     assert np.all(np.isfinite(p)) and np.all(p > 0), "a produced sample has pdf 0 or not finite"
@@ -93,6 +90,8 @@ def test_pdf_integrates_to_one(case, dtype):
         bound = max(bound, math.sqrt(2 * case.kw["exponent"]) * float(np.finfo(np.float32).eps))
         rtol = bound / 10
     kw = {"breaks": [case.support_t]} if domain.kind == "cap" and case.support_t < 1 else {}
+    if case.warp.domain == "half_line" and math.isfinite(case.kw.get("x_max", math.inf)):
+        kw = {}
     value, err = validate.pdf_integral(pdf_of(case, dtype), domain, rtol=rtol, **kw)
     assert np.isfinite(value) and np.isfinite(err)
     assert err <= bound
@@ -117,35 +116,54 @@ def test_chi2_goodness_of_fit(case, dtype):
 @pytest.mark.parametrize("dtype", DTYPES, ids=IDS.get)
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
 def test_inverse_round_trip(case, dtype):
-    """inverse(forward(u)) == u for u in [1e-3, 1 - 1e-3]^2, the azimuth compared on the
+    """inverse(forward(u)) == u for u in [1e-3, 1 - 1e-3]^d, the azimuth compared on the
     circle.  The tolerance follows the conditioning: a direction in world coordinates
     holds each component to about an ulp of 1, which moves t = 1 - cos(theta) by
     ~eps sin(theta) and the azimuth by ~eps / sin(theta); so u.x may move by
     eps sin(theta) |du.x/dt| = eps sin(theta) 2 pi pdf, and u.y by eps / (2 pi sin(theta)).
-    Both get 64 such units (plus 64 ulps)."""
+    Both get 64 such units (plus 64 ulps).  A point x of a 1-D or planar warp holds each
+    coordinate to eps max(1, |x|), which moves u by that times |du/dx| <= pdf(x) (1-D) or,
+    in the plane, by at most eps max(1, |x|) / size where size is the smallest extent of
+    the support's cells in x per unit u (bounded here via the pdf: |du/dx| <~ sqrt(pdf))."""
     rng = np.random.default_rng(seed_of("round trip", case.id, dtype.__name__))
-    u = (1e-3 + (1 - 2e-3) * rng.random((50_000, 2))).astype(dtype)
+    u = (1e-3 + (1 - 2e-3) * case.uniform(rng, 50_000)).astype(dtype)
     x = case.forward(u)
     v = case.inverse(x)
     assert v.dtype == dtype
     assert np.all(np.isfinite(v)) and np.all(v >= 0) and np.all(v < 1)
-    d = np.abs(v.astype(np.float64) - u)
-    d[:, 1] = np.minimum(d[:, 1], 1 - d[:, 1])
     eps = float(np.finfo(dtype).eps)
     x64 = x.astype(np.float64)
-    if case.warp.dim_out == 3:
+    d = np.abs(v.astype(np.float64) - u)
+    if case.warp.dim_in == 1:
+        tol = 64 * eps * (1 + np.abs(x64) * case.pdf(x64))
+        assert np.all(d <= tol), f"u error {np.max(d / tol):.3g} x tolerance"
+        return
+    if case.is_direction or case.warp.domain == "disk":
+        d[:, 1] = np.minimum(d[:, 1], 1 - d[:, 1])
+    if case.is_direction:
         sin_theta = np.linalg.norm(np.cross(x64, case.axis), axis=1)
         dudt = 2 * np.pi * case.pdf(x64)
+        tol_x = 64 * eps * (1 + sin_theta * dudt)
+        tol_az = 64 * eps * (1 + 1 / (2 * np.pi * np.maximum(sin_theta, 1e-300)))
+        if case.warp.domain == "sphere" and not ("axis" in case.kw or "half_angle" in case.kw
+                                                 or "one_minus_cos" in case.kw):
+            # spherical polygons and the equal-area map: no azimuth about an axis; a
+            # direction moves u by eps / (angular size per unit u) ~ eps sqrt(pdf)
+            tol_x = tol_az = 64 * eps * (1 + np.sqrt(case.pdf(x64)))
+    elif case.warp.domain == "disk":
+        sin_theta = np.linalg.norm(x64, axis=1)
+        tol_x = 64 * eps * np.ones(len(u))
+        tol_az = 64 * eps * (1 + 1 / (2 * np.pi * np.maximum(sin_theta, 1e-300)))
     else:
-        sin_theta, dudt = np.linalg.norm(x64, axis=1), 0.0
-    tol_x = 64 * eps * (1 + sin_theta * dudt)
-    tol_az = 64 * eps * (1 + 1 / (2 * np.pi * np.maximum(sin_theta, 1e-300)))
+        scale = np.maximum(1.0, np.max(np.abs(x64), axis=1))
+        tol_x = tol_az = 64 * eps * scale * (1 + np.sqrt(case.pdf(x64)))
     assert np.all(d[:, 0] <= tol_x), f"u.x error {np.max(d[:, 0] / tol_x):.3g} x tolerance"
     assert np.all(d[:, 1] <= tol_az), f"u.y error {np.max(d[:, 1] / tol_az):.3g} x tolerance"
     # the generic tool agrees
     if dtype is np.float64:
-        err = validate.round_trip(lambda w: case.forward(w), lambda w: case.inverse(w), u, periodic=(1,))
-        assert np.max(err) <= 1e-9
+        periodic = (1,) if case.is_direction or case.warp.domain == "disk" else ()
+        err = validate.round_trip(lambda w: case.forward(w), lambda w: case.inverse(w), u, periodic=periodic)
+        assert np.max(err) <= 1e-9 * max(1.0, float(np.max(np.abs(x64))))
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
@@ -155,7 +173,7 @@ def test_pdf_times_jacobian_is_one(case):
     map, checked without a histogram.  u stays 1e-3 inside the square and away from the
     concentric map's diagonals, where it is not differentiable."""
     rng = np.random.default_rng(seed_of("jacobian", case.id))
-    u = 1e-3 + (1 - 2e-3) * rng.random((4000, 2))
+    u = 1e-3 + (1 - 2e-3) * case.uniform(rng, 4000)
     if "concentric" in case.warp.stem or "cosine" in case.warp.stem:
         a, b = np.abs(2 * u[:, 0] - 1), np.abs(2 * u[:, 1] - 1)
         u = u[np.abs(a - b) > 1e-3]
