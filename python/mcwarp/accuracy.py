@@ -22,12 +22,22 @@ within 1e-8 of -z.  The reference implements each warp's documented definition e
 including its clamps (u to [0, 1 - ulp], rim samples nudged to z = 2^-63 / 2^-511) and its
 8-ulp support slack, so what is measured is rounding, not a difference of definitions.
 
+The references of the lecture's warps are below; each later module keeps its own in
+``mcwarp/_accuracy_<module>.py`` (``REFERENCES``, ``SWEEPS``, ``limit``, ``lobe_axis`` and
+optionally ``solid_angle_rows``), found by the registry's module names.  For 1-D warps and
+points that are not directions (planar profiles, triangles), ``angle`` is the largest error
+of one coordinate in ulps of max(1, |x|) and ``sin`` the largest relative error of a
+coordinate (where the reference is a normal number): the tails of a normal or exponential
+sample, a barycentric near 0, keep their relative precision.
+
 ``python -m mcwarp.accuracy`` (or ``make accuracy``) writes ``docs/accuracy.md``.
 """
 from __future__ import annotations
 
 import argparse
 import dataclasses
+import importlib
+import importlib.util
 import math
 import os
 import sys
@@ -277,8 +287,31 @@ REFERENCES = {
 WORLD_FRAME = ("square_to_phong_lobe_axis",)
 
 
+def _module_references():
+    """The reference modules mcwarp/_accuracy_<module>.py of the registry's modules."""
+    out = []
+    for module in sorted({w.module for w in mcwarp.registry()}):
+        name = f"mcwarp._accuracy_{module}"
+        if importlib.util.find_spec(name) is not None:
+            out.append(importlib.import_module(name))
+    return out
+
+
+MODULES = _module_references()
+for _m in MODULES:
+    REFERENCES.update(_m.REFERENCES)
+
+
+def _module_of(stem):
+    return next((m for m in MODULES if stem in m.REFERENCES), None)
+
+
 def lobe_axis(stem, params):
-    """The axis a warp's directions are measured from (its lobe or cone axis), exact."""
+    """The axis a warp's directions are measured from (its lobe or cone axis), exact; None
+    where there is none (sin(theta) is then not measured)."""
+    module = _module_of(stem)
+    if module is not None:
+        return module.lobe_axis(stem, params)
     if stem == "square_to_phong_lobe_axis":
         return _axis_param(params)
     return [mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(1)]
@@ -291,7 +324,10 @@ def sweeps():
     out = []
     for w in mcwarp.registry():
         names = [p.name for p in w.params]
-        if not names:
+        module = _module_of(w.stem)
+        if module is not None:
+            out += [row for row in module.SWEEPS if row[0] == w.stem]
+        elif not names:
             out.append((w.stem, "", ()))
         elif names == ["exponent"]:
             out += [(w.stem, f"n={n:g}", (n,)) for n in PHONG_EXPONENTS]
@@ -339,6 +375,10 @@ def _f(x):
     return mpmath.mpf(float(x))
 
 
+def _as_list(v):
+    return list(v) if isinstance(v, (list, tuple)) else [v]
+
+
 def measure(stem, label, params, tag, n_random=256):
     """Errors of one warp / parameter / precision against the reference."""
     mp.dps = DIGITS
@@ -346,6 +386,9 @@ def measure(stem, label, params, tag, n_random=256):
     fwd_ref, pdf_ref, inv_ref = REFERENCES[stem]
     P = _Prec(tag)
     u, kinds = inputs(tag, n_random)
+    if warp.dim_in == 1:
+        u = u[:, 0]
+    direction = warp.domain in ("sphere", "hemisphere")
     x = warp.forward(u, *params)
     # the reference gets the parameters as the working precision holds them: the C
     # function receives them rounded (a cap of 1 - cos = 2 - 4e-13 is the whole sphere in
@@ -363,41 +406,58 @@ def measure(stem, label, params, tag, n_random=256):
     if not np.all(np.isfinite(v) & (v >= 0) & (v < 1)):
         bad.append("inverse outside [0, 1)")
     axis = lobe_axis(stem, params)
-    frame = _frame(axis)
+    frame = _frame(axis) if axis is not None else None
     ang, comp, sin_err, pdf_err, inv_err = [], [], [], [], []
     for i in range(len(u)):
-        ui = [_f(u[i, 0]), _f(u[i, 1])]
-        ref = fwd_ref(ui, params, P)
-        ours = [_f(c) for c in x[i]]
+        ui = [_f(c) for c in np.atleast_1d(u[i])]
+        ref = _as_list(fwd_ref(ui, params, P))
+        ours = [_f(c) for c in np.atleast_1d(x[i])]
         comp.append(float(max(abs(a - b) for a, b in zip(ours, ref)) / P.eps))
-        if warp.dim_out == 3:
+        s_ours = s_ref = None
+        if not direction and warp.domain != "disk":
+            # points of 1-D and planar warps and of triangles: error in ulps of max(1, |x|),
+            # and the relative error of each coordinate
+            size = max([mpmath.mpf(1)] + [abs(c) for c in ref])
+            ang.append(float(max(abs(a - b) for a, b in zip(ours, ref)) / size / P.eps))
+            rel = [abs(a - b) / abs(b) for a, b in zip(ours, ref) if abs(b) >= P.tiny]
+            if rel:
+                sin_err.append(float(max(rel) / P.eps))
+        elif direction:
             cross = [ours[1] * ref[2] - ours[2] * ref[1], ours[2] * ref[0] - ours[0] * ref[2],
                      ours[0] * ref[1] - ours[1] * ref[0]]
             angle = mpmath.atan2(mpmath.sqrt(sum(c * c for c in cross)), sum(a * b for a, b in zip(ours, ref)))
             ang.append(float(angle / P.eps))
-            lo, lr = _to_local(frame, ours), _to_local(frame, ref)
-            s_ours, s_ref = mpmath.sqrt(lo[0] ** 2 + lo[1] ** 2), mpmath.sqrt(lr[0] ** 2 + lr[1] ** 2)
+            if frame is not None:
+                lo, lr = _to_local(frame, ours), _to_local(frame, ref)
+                s_ours, s_ref = mpmath.sqrt(lo[0] ** 2 + lo[1] ** 2), mpmath.sqrt(lr[0] ** 2 + lr[1] ** 2)
         else:
             ang.append(float(mpmath.sqrt(sum((a - b) ** 2 for a, b in zip(ours, ref))) / P.eps))
             s_ours, s_ref = mpmath.sqrt(ours[0] ** 2 + ours[1] ** 2), mpmath.sqrt(ref[0] ** 2 + ref[1] ** 2)
         # relative error where the reference is a normal number (about an arbitrary axis the
         # result is in world coordinates: see the limit note of WORLD_FRAME warps)
-        if s_ref >= P.tiny:
+        if s_ref is not None and s_ref >= P.tiny:
             sin_err.append(float(abs(s_ours - s_ref) / s_ref / P.eps))
         # the pdf and the inverse at the point the forward map produced
         pr = pdf_ref(ours, params, P)
         if pr > 0:
             pdf_err.append(float(abs(_f(p[i]) - pr) / pr / P.eps))
         elif p[i] != 0:
-            bad.append(f"pdf {p[i]} outside the support at u = {u[i].tolist()}")
-        vr = inv_ref(ours, params, P)
-        d0 = abs(_f(v[i, 0]) - vr[0])
-        d1 = abs(_f(v[i, 1]) - vr[1])
-        d1 = min(d1, 1 - d1)
-        # away from the seam (the azimuth's wrap) and from the poles, where the azimuth of
-        # the point is undefined or set by its rounding
-        near_seam = min(vr[1], 1 - vr[1]) < mpmath.mpf("1e-3") or s_ref < mpmath.mpf("1e-3") * (warp.dim_out == 3)
-        inv_err.append(float(max(d0, 0 if near_seam else d1) / P.eps))
+            bad.append(f"pdf {p[i]} outside the support at u = {np.atleast_1d(u[i]).tolist()}")
+        vr = _as_list(inv_ref(ours, params, P))
+        vi = [_f(c) for c in np.atleast_1d(v[i])]
+        d0 = abs(vi[0] - vr[0])
+        if warp.dim_in == 1:
+            inv_err.append(float(d0 / P.eps))
+            continue
+        d1 = abs(vi[1] - vr[1])
+        if s_ref is not None or warp.domain == "disk":
+            # the azimuth: away from its seam (the wrap) and from the poles, where the
+            # azimuth of the point is undefined or set by its rounding
+            d1 = min(d1, 1 - d1)
+            near_seam = (min(vr[1], 1 - vr[1]) < mpmath.mpf("1e-3")
+                         or (s_ref is not None and s_ref < mpmath.mpf("1e-3")))
+            d1 = 0 if near_seam else d1
+        inv_err.append(float(max(d0, d1) / P.eps))
     return Errors(stem, label, tag, np.array(ang), np.array(comp), np.array(sin_err), np.array(pdf_err),
                   np.array(inv_err), bad)
 
@@ -431,6 +491,9 @@ def frame_errors(tag):
 
 def limit(stem, label, tag, metric):
     """Why a bound cannot hold for this row, or None if it must hold."""
+    module = _module_of(stem)
+    if module is not None:
+        return module.limit(stem, label, tag, metric)
     if metric == "pdf" and stem in ("square_to_phong_lobe", "square_to_phong_lobe_axis"):
         return ("cos^n is ill-conditioned: a relative error e of the point's 1 - cos(theta) = t "
                 "becomes n t e in the pdf (n t up to 17 at u = 1 - 2^-24, 37 at 1 - 2^-53), and "
@@ -525,6 +588,9 @@ def to_markdown(results, frames, n_random):
               "|---|---|---|"]
     for tag, (orth, dev) in frames.items():
         lines.append(f"| {tag} | {orth:.3g} | {dev:.3g} |")
+    for module in MODULES:
+        if hasattr(module, "solid_angle_table"):
+            lines += [""] + module.solid_angle_table()
     return "\n".join(lines) + "\n"
 
 
