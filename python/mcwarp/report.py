@@ -34,6 +34,13 @@ Scenes (``--scene NAME``, repeatable; all by default):
 ``area-light``  direct light from a spherical light 30 degrees from the zenith, seen under
                 half-angles 0.5 to 1e-3 rad (soft shadows): uniform hemisphere, cosine,
                 cone (solid angle) sampling and sampling the light's area.
+``polygon-light`` irradiance from a one-sided Lambertian triangle or square light facing
+                the shading point, 30 degrees from the zenith, at distances 1.25 to 1000 times
+                its size (the closed form is Lambert's polygon formula, evaluated in mpmath):
+                cosine sampling, sampling the light's area (converted to solid angle) and
+                sampling its solid angle (Arvo's spherical triangle, Urena's spherical
+                rectangle). Near, solid-angle sampling has far less variance; far, both are
+                nearly exact and the cheaper area sampling can win on time.
 
 Run ``python -m mcwarp.report`` (or ``mcwarp-report``); ``--help`` lists the options.
 """
@@ -336,6 +343,105 @@ def _scene_area_light():
     return problems
 
 
+def _lambert_irradiance(vertices, radiance):
+    """Irradiance at the origin (normal +z) from a Lambertian polygon of constant radiance
+    entirely above the horizon: E = L/2 sum_i theta_i (n . unit(a_i x a_i+1)) (Lambert 1760;
+    e.g. Arvo 1995), in mpmath so distant polygons (cancelling terms) stay exact."""
+    import mpmath
+
+    mpmath.mp.dps = 40
+    pts = [[mpmath.mpf(float(c)) for c in v] for v in vertices]
+    units = []
+    for v in pts:
+        r = mpmath.sqrt(sum(c * c for c in v))
+        units.append([c / r for c in v])
+    total = mpmath.mpf(0)
+    for i in range(len(units)):
+        a, b = units[i], units[(i + 1) % len(units)]
+        cx, cy, cz = a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]
+        norm = mpmath.sqrt(cx * cx + cy * cy + cz * cz)
+        theta = mpmath.atan2(norm, sum(x * y for x, y in zip(a, b)))
+        total += theta * cz / norm
+    return float(abs(total) * radiance / 2)
+
+
+POLYGON_DIR = np.array([0.5, 0.0, math.sqrt(3) / 2])  # the light's centre: 30 degrees from the zenith
+
+
+def _polygon_light(kind, distance):
+    """Vertices (k, 3) of a unit-size light facing the origin at the given distance."""
+    c = distance * POLYGON_DIR
+    n = -POLYGON_DIR                                  # faces the shading point
+    b1 = np.array([POLYGON_DIR[2], 0.0, -POLYGON_DIR[0]])  # in the light's plane
+    b2 = np.cross(n, b1)
+    if kind == "triangle":  # equilateral, circumradius 1 / sqrt(3) (unit edges)
+        angles = np.array([0.0, 2.0, 4.0]) * math.pi / 3
+        return c + (np.cos(angles)[:, None] * b1 + np.sin(angles)[:, None] * b2) / math.sqrt(3)
+    return c + 0.5 * np.array([-b1 - b2, b1 - b2, b1 + b2, -b1 + b2])  # unit square
+
+
+def _ray_hits_polygon(w, verts):
+    """Does the ray from the origin along w hit the convex polygon (vertices in order)?"""
+    normal = np.cross(verts[1] - verts[0], verts[2] - verts[0])
+    denom = w @ normal
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t = (verts[0] @ normal) / denom
+    hit = (t > 0) & np.isfinite(t)
+    x = w * np.where(hit, t, 0.0)[:, None]
+    for i in range(len(verts)):
+        a, b = verts[i], verts[(i + 1) % len(verts)]
+        hit &= np.cross(b - a, x - a) @ normal >= 0
+    return hit
+
+
+def _scene_polygon_light():
+    problems = []
+    radiance = 1.0
+    for kind in ("triangle", "square"):
+        for distance in (1.25, 10.0, 1000.0):
+            verts = _polygon_light(kind, distance)
+            ref = _lambert_irradiance(verts, radiance)
+            le = radiance / ref                          # scaled so that E = 1
+            normal = np.cross(verts[1] - verts[0], verts[2] - verts[0])
+            area = 0.5 * np.linalg.norm(normal) if kind == "triangle" else 1.0
+            normal = normal / np.linalg.norm(normal)
+
+            def cosine(n, rng, le=le, verts=verts):
+                w = _cosine_dirs(rng.random((n, 2)))
+                return float(np.mean(le * w[:, 2] * _ray_hits_polygon(w, verts)
+                                     / mcwarp.square_to_cosine_hemisphere_pdf(w)))
+
+            def light_area(n, rng, le=le, verts=verts, kind=kind, area=area, normal=normal):
+                u = rng.random((n, 2))
+                if kind == "triangle":
+                    y = mcwarp.square_to_uniform_triangle_3d(u, verts)
+                else:
+                    y = verts[0] + u[:, :1] * (verts[1] - verts[0]) + u[:, 1:] * (verts[3] - verts[0])
+                r2 = np.einsum("ij,ij->i", y, y)
+                w = y / np.sqrt(r2)[:, None]
+                cos_y = np.abs(w @ normal)               # solid-angle pdf: r^2 / (A cos_y)
+                return float(np.mean(le * w[:, 2] * area * cos_y / r2))
+
+            def solid_angle(n, rng, le=le, verts=verts, kind=kind):
+                u = rng.random((n, 2))
+                if kind == "triangle":
+                    w = mcwarp.square_to_spherical_triangle(u, verts)
+                    p = mcwarp.square_to_spherical_triangle_pdf(w, verts)
+                else:
+                    rect = np.stack([verts[0], verts[1] - verts[0], verts[3] - verts[0]])
+                    w = mcwarp.square_to_spherical_rectangle(u, rect)
+                    p = mcwarp.square_to_spherical_rectangle_pdf(w, rect)
+                return float(np.mean(le * w[:, 2] / p))
+
+            problems.append(Problem("polygon-light", f"{kind} at {distance:g}", 1.0, (
+                Estimator("cosine", cosine, -0.5, naive=True),
+                Estimator("light area", light_area, -0.5),
+                Estimator("solid angle", solid_angle, -0.5),
+            ), f"A unit-edge {kind} light, distance {distance:g} (solid angle about "
+               f"{area * abs(POLYGON_DIR @ normal) / distance ** 2:.2g} sr)."))
+    return problems
+
+
 SCENES = {
     "pi": _scene_pi,
     "dimensions": _scene_dimensions,
@@ -343,6 +449,7 @@ SCENES = {
     "sky-sun": _scene_sky_sun,
     "glossy": _scene_glossy,
     "area-light": _scene_area_light,
+    "polygon-light": _scene_polygon_light,
 }
 
 
@@ -692,7 +799,7 @@ def _plot_problem(ax, results, p):
 
 
 SUMMARY_PANELS = ("pi", "dimensions [smooth d=7]", "dimensions [ball d=4]", "uniform-sky", "sky-sun",
-                  "glossy [n=1000]", "area-light [half-angle 0.01]")
+                  "glossy [n=1000]", "area-light [half-angle 0.01]", "polygon-light [triangle at 1.25]")
 
 
 def plot(results, out_dir):
