@@ -45,7 +45,14 @@ NUMPY = {
     "square_to_cosine_hemisphere": _np_cosine,
     "square_to_phong_lobe": _np_phong,
 }
-DEFAULT_PARAMS = {"exponent": 100.0, "axis": (0.36, 0.48, 0.8), "half_angle": 0.3, "one_minus_cos": 0.05}
+DEFAULT_PARAMS = {
+    "exponent": 100.0, "axis": (0.36, 0.48, 0.8), "half_angle": 0.3, "one_minus_cos": 0.05,
+    "ends": (0.25, 1.5), "corners": (0.5, 2.0, 1.0, 0.25), "rate": 2.0, "x_max": 3.0,
+    "vertices": ((0.2, -0.1, 1.0), (1.5, 0.3, 0.7), (-0.4, 1.1, 0.9)),
+    "triangle": ((0.2, -0.1, 1.0), (1.5, 0.3, 0.7), (-0.4, 1.1, 0.9)),
+    "rectangle": ((-0.5, -0.3, 1.2), (1.0, 0.0, 0.2), (0.0, 0.8, 0.0)),
+    "kappa": 15.0, "g": 0.6,
+}
 
 
 def _median_time(fn, repeats):
@@ -61,10 +68,11 @@ def run(log2=20, repeats=15, seed=0):
     rows = []
     n = 2**log2
     for dtype in (np.float32, np.float64):
-        u = np.random.default_rng(seed).random((n, 2)).astype(dtype)
+        u2 = np.random.default_rng(seed).random((n, 2)).astype(dtype)
         for w in mcwarp.registry():
             params = [DEFAULT_PARAMS[p.name] for p in w.params]
-            out = np.empty((n, w.dim_out), dtype=dtype)
+            u = u2[:, 0].copy() if w.dim_in == 1 else u2
+            out = np.empty((n,) if w.dim_out == 1 else (n, w.dim_out), dtype=dtype)
             src = np.empty_like(out)
             src[...] = 0.5
             ours = lambda: w.forward(u, *params, out=out)  # noqa: E731
