@@ -74,6 +74,8 @@ SLOPE_BANDS = [
     ("sky-sun", "cosine", -0.5, 0.1),
     ("glossy [n=100]", "Phong", -0.5, 0.1),
     ("area-light [half-angle 0.1]", "cone (solid angle)", -0.5, 0.1),
+    ("polygon-light [triangle at 1.25]", "solid angle", -0.5, 0.1),
+    ("polygon-light [square at 10]", "light area", -0.5, 0.1),
     ("dimensions [smooth d=2]", "tensor Simpson", -2.0, 0.3),
     ("dimensions [smooth d=2]", "jittered grid", -1.0, 0.15),
     ("dimensions [ball d=2]", "jittered grid", -0.75, 0.15),
@@ -134,6 +136,19 @@ def test_importance_sampling_wins_where_the_lecture_says(results):
         for h in ("MIS balance", "MIS power"):
             assert results.fit(lab, h).rmse < worst / 10
         assert results.fit(lab, "MIS power").rmse < results.fit(lab, "MIS balance").rmse
+
+
+def test_polygon_lights_where_each_strategy_wins(results):
+    """Near a large light, sampling its solid angle beats sampling its area (whose 1/r^2
+    and cos factors vary over the light) and cosine sampling; far away, both light
+    strategies are nearly exact and beat cosine sampling (which rarely hits the light) by
+    orders of magnitude."""
+    for kind in ("triangle", "square"):
+        near, far = f"polygon-light [{kind} at 1.25]", f"polygon-light [{kind} at 1000]"
+        assert results.fit(near, "solid angle").rmse < results.fit(near, "light area").rmse / 2
+        assert results.fit(near, "solid angle").rmse < results.fit(near, "cosine").rmse / 2
+        for est in ("solid angle", "light area"):
+            assert results.fit(far, est).rmse < results.fit(far, "cosine").rmse / 100
 
 
 def test_efficiency_and_speedup_are_reported(results):
