@@ -128,7 +128,30 @@
       solid_angle, sphere, "uniform direction in the cap 1 - cos(theta) <= t_max about +z", \
       "PBRT-v4, Sec. A.5.4 (SampleUniformCone), written in 1 - cos")
 
-#define MCW_REGISTRY_PROFILE(X)
+#define MCW_REGISTRY_PROFILE(X)                                                        \
+    X(interval_to_tent, profile, 1, 1, MCW_P_NONE, 1, tent_to_interval, length,        \
+      symmetric_interval, "point of [-1, 1] from the tent density 1 - |x|",            \
+      "Mitsuba 3, include/mitsuba/core/warp.h (interval_to_tent), in the form (1 - 2m)/(1 + sqrt(2m)), m = min(u, 1 - u)") \
+    X(interval_to_linear, profile, 1, 1, MCW_P_ENDS, 1, linear_to_interval, length,    \
+      interval, "point of [0, 1] from the linear density (1 - x) v0 + x v1",           \
+      "Mitsuba 3, include/mitsuba/core/warp.h (interval_to_linear), in the branch-free form u (v0 + v1) / (v0 + sqrt(lerp(u, v0^2, v1^2)))") \
+    X(interval_to_exponential, profile, 1, 1, MCW_P_RATE_X_MAX, 1,                     \
+      exponential_to_interval, length, half_line,                                      \
+      "point of [0, x_max] from the exponential density rate exp(-rate x), truncated at x_max", \
+      "cdf inversion (e.g. L. Devroye, Non-Uniform Random Variate Generation, 1986, Ch. II, inversion method) in log1p/expm1 forms") \
+    X(interval_to_std_normal, profile, 1, 1, MCW_P_NONE, 1, std_normal_to_interval,    \
+      length, line, "point of the real line from the standard normal density",         \
+      "M. J. Wichura, Algorithm AS 241: The Percentage Points of the Normal Distribution, Applied Statistics 37(3), 477-484, 1988 (PPND16)") \
+    X(square_to_tent, profile, 2, 2, MCW_P_NONE, 1, tent_to_square, area,              \
+      symmetric_square, "point of [-1, 1]^2 from the separable tent (1 - |x|)(1 - |y|)", \
+      "Mitsuba 3, include/mitsuba/core/warp.h (square_to_tent)")                       \
+    X(square_to_bilinear, profile, 2, 2, MCW_P_CORNERS, 1, bilinear_to_square, area,   \
+      square, "point of [0, 1]^2 from the bilinear density through four corner values", \
+      "Mitsuba 3, include/mitsuba/core/warp.h (square_to_bilinear): linear marginal in y, linear conditional in x") \
+    X(square_to_std_normal, profile, 2, 2, MCW_P_NONE, 1, std_normal_to_square, area,  \
+      plane, "point of the plane from the standard 2-D normal density (Box-Muller)",   \
+      "G. E. P. Box, M. E. Muller, A Note on the Generation of Random Normal Deviates, Ann. Math. Statist. 29(2), 610-611, 1958")
+
 #define MCW_REGISTRY_TRIANGLE(X)
 #define MCW_REGISTRY_RECTANGLE(X)
 #define MCW_REGISTRY_VMF(X)
