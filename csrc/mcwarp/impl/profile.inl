@@ -41,9 +41,9 @@
 /* The smallest u the normal maps use: u = 0 (and anything below) is clamped to 2^-122,
  * the same value in both precisions (so u = 0 gives the same sample in both).  It keeps
  * the densities at the samples normal numbers in float32: the plane's pdf there is
- * u / (2 pi) = 2^-124.65, the line's 2^-118.1 (FLT_MIN = 2^-126).  Largest radius of
- * square_to_std_normal: sqrt(2 * 122 ln 2) = 13.0046; lowest x of interval_to_std_normal:
- * -12.8383. */
+ * u / (2 pi) = 2^-124.65, the line's 2^-118.32 (FLT_MIN = 2^-126).  Largest radius of
+ * square_to_std_normal: sqrt(2 * 122 ln 2) = 13.0049; lowest x of interval_to_std_normal:
+ * -12.7353. */
 #define MCW__NORMAL_U_MIN MCW_R(0x1p-122)
 
 /* ------------------------------------------------------------------ exact products */
@@ -362,7 +362,8 @@ static inline MCW_T MCW_FN(mcw_exponential_to_interval)(MCW_T x, MCW_T rate, MCW
  * Percentage Points of the Normal Distribution", Applied Statistics 37(3), 477-484, 1988:
  * a rational function of q = p - 1/2 for |q| <= 0.425, else of r = sqrt(-log(m)),
  * m = min(p, 1 - p) (1 - p is exact for p >= 1/2), in two ranges split at r = 5.  The
- * same coefficients serve float32 (rounded to float; measured below 3 ulps). */
+ * same coefficients serve float32 (rounded to float): measured relative error below 3 ulps
+ * in both precisions (against 50-digit mpmath, u over [2^-122, 1 - ulp]). */
 static inline MCW_T MCW_FN(mcw__ppnd16)(MCW_T p) {
     MCW_T q = p - MCW_R(0.5), num, den, r, x;
     if (MCW_FABS(q) <= MCW_R(0.425)) {
@@ -436,8 +437,9 @@ static inline MCW_T MCW_FN(mcw__normal_u)(MCW_T u) {
  *  [0, 1]: the quantile by Wichura's AS241 (PPND16, Applied Statistics 37(3), 1988) on
  *  min(u, 1 - u), accurate in the tails (not erfinv(2u - 1), which cancels: in float32
  *  u = 1e-9 would give -Inf).  u is clamped to [2^-122, 1 - ulp]: u = 0 gives
- *  x = -12.8383 in both precisions (2^-122 is the smallest u at which the float32 pdf
- *  keeps a margin above FLT_MIN), u = 1 gives +5.3267 (float32) / +8.2095 (float64). */
+ *  x = -12.7353 in both precisions (2^-122 keeps the float32 pdf there, 2^-118.3, a
+ *  normal number, and u = 0 the same sample in both), u = 1 gives +5.2947 (float32) /
+ *  +8.2095 (float64).  Measured error: 2.6 ulps (float32) / 2.9 ulps (float64) relative. */
 static inline MCW_T MCW_FN(mcw_interval_to_std_normal)(MCW_T u) {
     return MCW_FN(mcw__ppnd16)(MCW_FN(mcw__normal_u)(u));
 }
@@ -460,7 +462,7 @@ static inline MCW_T MCW_FN(mcw_std_normal_to_interval)(MCW_T x) {
  *  Normal Deviates", Ann. Math. Statist. 29(2): r = sqrt(-2 log u.x), phi = 2 pi u.y
  *  (mcw_sincos_turns).  The tail is at u.x -> 0, where log keeps the full relative
  *  precision of u.x.  u.x is clamped to [2^-122, 1] (u.x = 0 would be log 0), so the
- *  largest radius is sqrt(244 ln 2) = 13.0046 and the pdf at every sample, u.x / (2 pi)
+ *  largest radius is sqrt(244 ln 2) = 13.0049 and the pdf at every sample, u.x / (2 pi)
  *  >= 2^-124.65, is a normal number in both precisions; u.y is clamped to [0, 1]. */
 static inline MCW_VEC2 MCW_FN(mcw_square_to_std_normal)(MCW_VEC2 u) {
     MCW_T ux = u.x < MCW__NORMAL_U_MIN ? MCW__NORMAL_U_MIN : (u.x > 1 ? MCW_R(1.0) : u.x);
