@@ -582,3 +582,27 @@ def test_chi2_controls_with_the_power_binning():
                              n_samples=4 * N_CHI2, res=11, seed=seed_of("profile power", "square_to_bilinear"),
                              alpha=ALPHA_TEST)
     assert res.passed, str(res)
+
+
+# --------------------------------------------------------------------------- scalar C API
+
+def test_scalar_api_contract(tmp_path):
+    """tests/c/test_profile_scalar.c, compiled with the project's warning flags (float32
+    instances included, -Wdouble-promotion -Werror): NaN for parameters out of range
+    from every scalar function, NaN inputs propagate, edge samples have a normal pdf."""
+    import os
+    import shutil
+    import subprocess
+
+    cc = os.environ.get("CC", "cc")
+    if shutil.which(cc) is None:
+        pytest.skip(f"no C compiler {cc!r}")
+    root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    exe = tmp_path / "test_profile_scalar"
+    flags = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wdouble-promotion", "-Werror", "-O2",
+             "-ffp-contract=off", "-fno-math-errno", "-fno-trapping-math"]
+    subprocess.run([cc, *flags, "-I", os.path.join(root, "csrc"), os.path.join(root, "tests", "c", "test_profile_scalar.c"),
+                    "-lm", "-o", str(exe)], check=True, capture_output=True, text=True)
+    run = subprocess.run([str(exe)], capture_output=True, text=True)
+    assert run.returncode == 0, run.stdout
+    assert run.stdout.strip().endswith("0 failed"), run.stdout
