@@ -606,3 +606,59 @@ def test_scalar_api_contract(tmp_path):
     run = subprocess.run([str(exe)], capture_output=True, text=True)
     assert run.returncode == 0, run.stdout
     assert run.stdout.strip().endswith("0 failed"), run.stdout
+
+
+STIFF_CHI2 = [
+    ("interval_to_linear", (0.0, 1.0)),
+    ("interval_to_linear", (1.0, 1.0 + 1e-9)),
+    ("interval_to_linear", (1e-30, 1.0)),
+    ("interval_to_exponential", (1e8, math.inf)),
+    ("interval_to_exponential", (1e-8, math.inf)),
+    ("interval_to_exponential", (1.0, 1e-8)),
+    ("interval_to_exponential", (1.0, 1e3)),
+    ("square_to_bilinear", (0.0, 0.0, 1.0, 2.0)),
+    ("square_to_bilinear", (0.0, 0.0, 0.0, 1.0)),
+    ("square_to_bilinear", (3.0, 0.0, 1.0, 0.0)),
+]
+
+
+@pytest.mark.parametrize("dtype", DTYPES, ids=IDS.get)
+@pytest.mark.parametrize("stem, params", STIFF_CHI2, ids=[f"{s}{p}" for s, p in STIFF_CHI2])
+def test_chi2_at_stiff_parameters(stem, params, dtype):
+    """The chi-square test at the stiff rows: a zero end, ends 1e-9 apart or 1e30 in
+    ratio, rates 1e-8 / 1e8, rate x_max = 1e-8 and 1e3, corners with zeros (the
+    exponential seen through its exact cdf, as above)."""
+    w = W[stem]
+    if stem == "interval_to_exponential":
+        rate, x_max = params
+        norm = -math.expm1(-rate * x_max) if math.isfinite(x_max) else 1.0
+
+        def sampler(n, rng):
+            x = np.asarray(w.forward(rng.random(n, dtype=dtype), rate, x_max), np.float64)
+            return -np.expm1(-rate * x) / norm
+
+        def pdf(t):
+            x = -np.log1p(-t[:, 0] * norm) / rate
+            return w.pdf(x, rate, x_max) / (rate * np.exp(-rate * x) / norm)
+
+        domain = validate.Domain.interval()
+    elif w.dim_in == 1:
+        def sampler(n, rng):
+            return np.asarray(w.forward(rng.random(n, dtype=dtype), params), np.float64)
+
+        def pdf(t):
+            return w.pdf(t[:, 0], params)
+
+        domain = validate.Domain.interval()
+    else:
+        def sampler(n, rng):
+            return np.asarray(w.forward(rng.random((n, 2), dtype=dtype), params), np.float64)
+
+        def pdf(t):
+            return w.pdf(t, params)
+
+        domain = validate.Domain.square()
+    res = validate.chi2_test(sampler, pdf, domain, n_samples=N_CHI2, seed=seed_of("profile stiff", stem, params, dtype.__name__),
+                             alpha=ALPHA_TEST)
+    assert res.dof >= 20, str(res)
+    assert res.passed, str(res)

@@ -37,9 +37,9 @@
     P(1, axis, 3, "3", "", "three finite numbers, not all zero (normalised once per call)") \
     P(2, half_angle, 1, "", "", "in radians, 0 < half_angle <= pi")                    \
     P(3, one_minus_cos, 1, "", "", "1 - cos(half-angle), 0 < one_minus_cos <= 2")      \
-    P(4, ends, 2, "2", "", "the density at 0 and at 1: finite, >= 0, not both 0")      \
+    P(4, ends, 2, "2", "", "the density at 0 and at 1, any scale: finite, >= 0, not both 0") \
     P(5, corners, 4, "4", "",                                                          \
-      "the density at (0,0), (1,0), (0,1), (1,1): finite, >= 0, not all 0")            \
+      "the density at (0,0), (1,0), (0,1), (1,1), any scale: finite, >= 0, not all 0") \
     P(6, rate, 1, "", "", "finite and > 0")                                            \
     P(7, x_max, 1, "", "inf", "truncation point, > 0 (inf: no truncation)")            \
     P(8, vertices, 9, "3x3", "", "three finite points p0, p1, p2, not collinear")      \
