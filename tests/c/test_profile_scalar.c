@@ -108,6 +108,13 @@ static void check(int ok, const char *what, int line) {
             NAN1(mcw_tent_to_square_##tag(un).x);                                            \
             NAN1(mcw_square_to_bilinear_##tag(un, c).x);                                     \
             NAN1(mcw_square_to_bilinear_pdf_##tag(un, c));                                   \
+            NAN1(mcw_bilinear_to_square_##tag(un, c).x);                                     \
+            un.x = (T)0.5;                                                                   \
+            un.y = nan_;                                                                     \
+            NAN2(mcw_bilinear_to_square_##tag(un, c));                                       \
+            NAN1(mcw_square_to_bilinear_##tag(un, c).y);                                     \
+            NAN1(mcw_std_normal_to_square_##tag(un).x);                                      \
+            un.x = nan_;                                                                     \
             NAN1(mcw_square_to_std_normal_##tag(un).x);                                      \
             NAN1(mcw_square_to_std_normal_pdf_##tag(un));                                    \
             NAN1(mcw_std_normal_to_square_##tag(un).x);                                      \

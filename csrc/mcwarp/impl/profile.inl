@@ -292,8 +292,8 @@ static inline MCW_VEC2 MCW_FN(mcw_bilinear_to_square)(MCW_VEC2 p, MCW_VEC4 corne
     /* at a row of zero density (y = 0 or 1 with both of its corners 0) any u.x will do:
      * take the uniform cdf there rather than 0/0 */
     MCW_T ux = row.x == row.x ? MCW_FN(mcw__linear_cdf)(p.x, row)
-                              : (c.x == c.x ? MCW_FN(mcw__clamp_open)(p.x < 0 ? MCW_R(0.0) : p.x)
-                                            : MCW_NAN);
+                              : (c.x == c.x && y == y ? MCW_FN(mcw__clamp_open)(p.x < 0 ? MCW_R(0.0) : p.x)
+                                                      : MCW_NAN);
     return MCW_FN(mcw_make_vec2)(ux, uy);
 }
 
