@@ -339,9 +339,10 @@ def test_parameters_are_validated():
             mcwarp.exponential_to_interval(u, 1.0, x_max)
     with pytest.raises(ValueError, match="shape"):
         mcwarp.interval_to_linear(u, (1.0, 2.0, 3.0))
-    # the scalar API gives NaN for the same values (checked through the batch-free path:
-    # a valid call here, the C tests check the NaN contract of the validators)
+    # x_max defaults to inf (untruncated); the scalar API's NaN for the same values is
+    # checked by tests/c/test_profile_scalar.c (test_scalar_api_contract)
     assert mcwarp.interval_to_exponential(u, 1.0)[0] == mcwarp.interval_to_exponential(u, 1.0, math.inf)[0]
+    assert mcwarp.interval_to_exponential(u, 1.0)[0] == -math.log1p(-0.5)
 
 
 def test_one_d_warps_are_elementwise():
@@ -402,13 +403,15 @@ def _integral_cases():
         ("linear", lambda t: mcwarp.interval_to_linear_pdf(t[:, 0], (0.25, 1.5)), validate.Domain.interval(), []),
         ("linear v0=0", lambda t: mcwarp.interval_to_linear_pdf(t[:, 0], (0.0, 1.0)), validate.Domain.interval(), []),
         ("exponential truncated", lambda t: 3.0 * e.pdf(3.0 * t[:, 0], 2.0, 3.0), validate.Domain.interval(), []),
-        ("exponential rate x_max 1e-8", lambda t: 1e-8 * e.pdf(1e-8 * t[:, 0], 1.0, 1e-8), validate.Domain.interval(), []),
+        ("exponential rate x_max 1e-8", lambda t: 1e-8 * e.pdf(1e-8 * t[:, 0], 1.0, 1e-8),
+         validate.Domain.interval(), []),
         ("exponential untruncated", lambda t: (lambda s: e.pdf(s / (1 - s) / 1e8, 1e8) / (1 - s) ** 2 / 1e8)(
             np.clip(t[:, 0], 0, 1 - 1e-16)), validate.Domain.interval(), []),
         ("normal", _logit_integrand(mcwarp.interval_to_std_normal_pdf), validate.Domain.interval(), []),
         ("square tent", lambda t: 4 * mcwarp.square_to_tent_pdf(2 * t - 1), validate.Domain.square(), [0.5]),
         ("bilinear", lambda t: mcwarp.square_to_bilinear_pdf(t, (0.5, 2.0, 1.0, 0.25)), validate.Domain.square(), []),
-        ("bilinear zero row", lambda t: mcwarp.square_to_bilinear_pdf(t, (0.0, 0.0, 1.0, 2.0)), validate.Domain.square(), []),
+        ("bilinear zero row", lambda t: mcwarp.square_to_bilinear_pdf(t, (0.0, 0.0, 1.0, 2.0)),
+         validate.Domain.square(), []),
         ("box-muller", lambda t: (lambda a, b: mcwarp.square_to_std_normal_pdf(
             np.stack([np.log(a) - np.log1p(-a), np.log(b) - np.log1p(-b)], 1)) / (a * (1 - a) * b * (1 - b)))(
             np.clip(t[:, 0], 1e-300, 1 - 1e-16), np.clip(t[:, 1], 1e-300, 1 - 1e-16)), validate.Domain.square(), []),
@@ -445,7 +448,10 @@ def test_float32_matches_float64(stem, label, params):
     uu = u[:, 0] if w.dim_in == 1 else u
     x32 = w.forward(uu, *params).astype(np.float64)
     x64 = w.forward(uu.astype(np.float64), *params)
-    scale = np.maximum(np.abs(x64), 1e-30) if w.dim_out == 1 else np.maximum(np.linalg.norm(x64, axis=-1, keepdims=True), 1e-30)
+    if w.dim_out == 1:
+        scale = np.maximum(np.abs(x64), 1e-30)
+    else:
+        scale = np.maximum(np.linalg.norm(x64, axis=-1, keepdims=True), 1e-30)
     if stem in ("interval_to_linear", "square_to_bilinear", "interval_to_tent", "square_to_tent"):
         scale = 1.0  # points of [0, 1] or [-1, 1]: absolute
     assert np.max(np.abs(x32 - x64) / scale) <= 64 * EPS[np.float32]
@@ -601,8 +607,9 @@ def test_scalar_api_contract(tmp_path):
     exe = tmp_path / "test_profile_scalar"
     flags = ["-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Wdouble-promotion", "-Werror", "-O2",
              "-ffp-contract=off", "-fno-math-errno", "-fno-trapping-math"]
-    subprocess.run([cc, *flags, "-I", os.path.join(root, "csrc"), os.path.join(root, "tests", "c", "test_profile_scalar.c"),
-                    "-lm", "-o", str(exe)], check=True, capture_output=True, text=True)
+    source = os.path.join(root, "tests", "c", "test_profile_scalar.c")
+    subprocess.run([cc, *flags, "-I", os.path.join(root, "csrc"), source, "-lm", "-o", str(exe)],
+                   check=True, capture_output=True, text=True)
     run = subprocess.run([str(exe)], capture_output=True, text=True)
     assert run.returncode == 0, run.stdout
     assert run.stdout.strip().endswith("0 failed"), run.stdout
@@ -658,7 +665,7 @@ def test_chi2_at_stiff_parameters(stem, params, dtype):
             return w.pdf(t, params)
 
         domain = validate.Domain.square()
-    res = validate.chi2_test(sampler, pdf, domain, n_samples=N_CHI2, seed=seed_of("profile stiff", stem, params, dtype.__name__),
-                             alpha=ALPHA_TEST)
+    res = validate.chi2_test(sampler, pdf, domain, n_samples=N_CHI2,
+                             seed=seed_of("profile stiff", stem, params, dtype.__name__), alpha=ALPHA_TEST)
     assert res.dof >= 20, str(res)
     assert res.passed, str(res)
