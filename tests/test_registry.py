@@ -45,7 +45,7 @@ def test_scalar_inline_functions_exist_in_the_module_header(warp):
 
 @pytest.mark.parametrize("warp", WARPS, ids=lambda w: w.stem)
 def test_docstrings_name_the_measure_and_siblings(warp):
-    measure = {"area": "per unit area", "solid_angle": "per unit solid angle"}[warp.measure]
+    measure = {"length": "per unit length", "area": "per unit area", "solid_angle": "per unit solid angle"}[warp.measure]
     for f in (warp.forward, warp.pdf, warp.inverse):
         assert measure in f.__doc__ or f is warp.inverse
         others = {warp.stem, warp.pdf_name, warp.inverse_name} - {f.__name__}

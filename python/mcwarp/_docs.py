@@ -18,7 +18,7 @@ STUB = pathlib.Path(__file__).with_name("__init__.pyi")
 
 BEGIN = "<!-- registry-table:begin -->"
 END = "<!-- registry-table:end -->"
-_MEASURE = {"area": "area", "solid_angle": "solid angle"}
+_MEASURE = {"length": "length", "area": "area", "solid_angle": "solid angle"}
 
 
 def table():

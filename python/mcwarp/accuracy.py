@@ -409,6 +409,7 @@ def measure(stem, label, params, tag, n_random=256):
     frame = _frame(axis) if axis is not None else None
     ang, comp, sin_err, pdf_err, inv_err = [], [], [], [], []
     for i in range(len(u)):
+        polar_r = None
         ui = [_f(c) for c in np.atleast_1d(u[i])]
         ref = _as_list(fwd_ref(ui, params, P))
         ours = [_f(c) for c in np.atleast_1d(x[i])]
@@ -419,9 +420,14 @@ def measure(stem, label, params, tag, n_random=256):
             # and the relative error of each coordinate
             size = max([mpmath.mpf(1)] + [abs(c) for c in ref])
             ang.append(float(max(abs(a - b) for a, b in zip(ours, ref)) / size / P.eps))
-            rel = [abs(a - b) / abs(b) for a, b in zip(ours, ref) if abs(b) >= P.tiny]
+            # (coordinates below 1e-40 of the point are at the reference's own rounding:
+            # sin(pi) at 50 digits is 1e-50, not 0)
+            rel = [abs(a - b) / abs(b) for a, b in zip(ours, ref)
+                   if abs(b) >= max(P.tiny, mpmath.mpf("1e-40") * size)]
             if rel:
                 sin_err.append(float(max(rel) / P.eps))
+            if warp.domain == "plane":  # polar maps of the plane: u.y is the azimuth
+                polar_r = mpmath.sqrt(ref[0] ** 2 + ref[1] ** 2)
         elif direction:
             cross = [ours[1] * ref[2] - ours[2] * ref[1], ours[2] * ref[0] - ours[0] * ref[2],
                      ours[0] * ref[1] - ours[1] * ref[0]]
@@ -450,12 +456,13 @@ def measure(stem, label, params, tag, n_random=256):
             inv_err.append(float(d0 / P.eps))
             continue
         d1 = abs(vi[1] - vr[1])
-        if s_ref is not None or warp.domain == "disk":
+        if s_ref is not None or warp.domain == "disk" or polar_r is not None:
             # the azimuth: away from its seam (the wrap) and from the poles, where the
             # azimuth of the point is undefined or set by its rounding
             d1 = min(d1, 1 - d1)
+            r = s_ref if polar_r is None else polar_r
             near_seam = (min(vr[1], 1 - vr[1]) < mpmath.mpf("1e-3")
-                         or (s_ref is not None and s_ref < mpmath.mpf("1e-3")))
+                         or (r is not None and r < mpmath.mpf("1e-3")))
             d1 = 0 if near_seam else d1
         inv_err.append(float(max(d0, d1) / P.eps))
     return Errors(stem, label, tag, np.array(ang), np.array(comp), np.array(sin_err), np.array(pdf_err),
