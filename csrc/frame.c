@@ -3,7 +3,6 @@
  * +z forms of the warps, e.g. a cone about the direction to a light. */
 #include "mcwarp/frame.h"
 #include "mcwarp/batch.h"
-#include "mcwarp/phong.h" /* mcw__param_axis: the axis check shared with the lobes */
 
 #define MCW__FRAME_BATCH(name, op)                                                          \
     int MCW_FN_N(name)(size_t n, const MCW_T *in, const MCW_T *axis, MCW_T *out) {          \

@@ -41,3 +41,15 @@ static inline MCW_T MCW_FN(mcw_one_minus_cos)(MCW_VEC3 w, MCW_VEC3 a) {
     MCW_T cx = dy * a.z - dz * a.y, cy = dz * a.x - dx * a.z, cz = dx * a.y - dy * a.x;
     return c > 0 ? (cx * cx + cy * cy + cz * cz) / (1 + c) : 1 - c;
 }
+
+/* Validate an axis for the batch kernels: three finite numbers, not all zero; it is
+ * normalised here, once per call.  Shared by every warp about an axis (phong, vmf, hg,
+ * cone) and by the batch rotations of csrc/frame.c. */
+static inline int MCW_FN(mcw__param_axis)(const MCW_T *in, MCW_VEC3 *out) {
+    MCW_T len;
+    if (!in) return 1;
+    len = MCW_SQRT(in[0] * in[0] + in[1] * in[1] + in[2] * in[2]);
+    if (!(len > 0 && isfinite(len))) return 1;
+    *out = MCW_FN(mcw_make_vec3)(in[0] / len, in[1] / len, in[2] / len);
+    return 0;
+}

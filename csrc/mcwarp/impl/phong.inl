@@ -21,17 +21,6 @@ static inline int MCW_FN(mcw__param_exponent)(MCW_T in, MCW_T *out) {
     return !(in >= 0 && isfinite(in));
 }
 
-/* Validate an axis for the batch kernels: three finite numbers, not all zero; it is
- * normalised here, once per call. */
-static inline int MCW_FN(mcw__param_axis)(const MCW_T *in, MCW_VEC3 *out) {
-    MCW_T len;
-    if (!in) return 1;
-    len = MCW_SQRT(in[0] * in[0] + in[1] * in[1] + in[2] * in[2]);
-    if (!(len > 0 && isfinite(len))) return 1;
-    *out = MCW_FN(mcw_make_vec3)(in[0] / len, in[1] / len, in[2] / len);
-    return 0;
-}
-
 /* The lobe about +z, given t = 1 - cos(theta) and the azimuth sample. */
 static inline MCW_VEC3 MCW_FN(mcw__lobe_dir)(MCW_T t, MCW_T uy) {
     return MCW_FN(mcw__polar_dir)(MCW_FN(mcw__sin_from_t)(t), 1 - t, uy);
