@@ -7,6 +7,7 @@
 #define MCWARP_HG_H
 
 #include "mcwarp/common.h"
+#include "mcwarp/frame.h" /* the basis about the axis */
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"

@@ -103,7 +103,11 @@
     X(square_to_uniform_hemisphere, sphere, 2, 3, MCW_P_NONE, 1,                       \
       uniform_hemisphere_to_square, solid_angle, hemisphere,                           \
       "uniform direction on the upper hemisphere z > 0",                               \
-      "PBRT-v4, Sec. A.5.2")
+      "PBRT-v4, Sec. A.5.2")                                                           \
+    X(square_to_uniform_sphere_equal_area, sphere, 2, 3, MCW_P_NONE, 1,                \
+      uniform_sphere_equal_area_to_square, solid_angle, sphere,                        \
+      "uniform direction on the unit sphere, Clarberg's octahedral equal-area map",    \
+      "P. Clarberg, Fast Equal-Area Mapping of the (Hemi)Sphere using SIMD, JGT 13(3), 2008; PBRT-v4 Sec. 3.8.3")
 
 #define MCW_REGISTRY_COSINE(X)                                                         \
     X(square_to_cosine_hemisphere, cosine, 2, 3, MCW_P_NONE, 1,                        \
@@ -131,8 +135,23 @@
 #define MCW_REGISTRY_PROFILE(X)
 #define MCW_REGISTRY_TRIANGLE(X)
 #define MCW_REGISTRY_RECTANGLE(X)
-#define MCW_REGISTRY_VMF(X)
-#define MCW_REGISTRY_HG(X)
+#define MCW_REGISTRY_VMF(X)                                                            \
+    X(square_to_von_mises_fisher, vmf, 2, 3, MCW_P_KAPPA, 1, von_mises_fisher_to_square, \
+      solid_angle, sphere, "direction from the von Mises-Fisher distribution about +z", \
+      "W. Jakob, Numerically stable sampling of the von Mises-Fisher distribution on S^2, 2012 (inverse cdf in 1 - cos)") \
+    X(square_to_von_mises_fisher_axis, vmf, 2, 3, MCW_P_KAPPA_AXIS, 1,                 \
+      von_mises_fisher_axis_to_square, solid_angle, sphere,                            \
+      "direction from the von Mises-Fisher distribution about a given axis",           \
+      "Jakob 2012; frame of T. Duff et al., Building an Orthonormal Basis, Revisited, JCGT 6(1), 2017")
+#define MCW_REGISTRY_HG(X)                                                             \
+    X(square_to_henyey_greenstein, hg, 2, 3, MCW_P_G, 1, henyey_greenstein_to_square,  \
+      solid_angle, sphere,                                                             \
+      "direction from the Henyey-Greenstein phase function about +z, the direction of propagation (g > 0 forward)", \
+      "L. G. Henyey, J. L. Greenstein, Diffuse radiation in the Galaxy, ApJ 93, 1941; inverse cdf as in PBRT-v4 Sec. 11.3.1, in 1 -+ cos") \
+    X(square_to_henyey_greenstein_axis, hg, 2, 3, MCW_P_G_AXIS, 1,                     \
+      henyey_greenstein_axis_to_square, solid_angle, sphere,                           \
+      "direction from the Henyey-Greenstein phase function about a given direction of propagation", \
+      "Henyey & Greenstein 1941; frame of T. Duff et al., Building an Orthonormal Basis, Revisited, JCGT 6(1), 2017")
 
 /* The whole registry, module by module. */
 #define MCW_REGISTRY(X)                                                                \

@@ -1,0 +1,248 @@
+"""mpmath references of the lobe warps (vmf, hg, the equal-area sphere, cones about an axis).
+
+Read by the accuracy harness (:mod:`mcwarp.accuracy`): ``REFERENCES[stem] = (forward,
+pdf, inverse)``, each implementing the warp's *documented definition* exactly (its clamps
+of u to [0, 1 - ulp], its support slack), at the working precision of mpmath (the harness
+sets ``mp.dps = 50``).  ``forward(u, q, P)`` takes u as a list of two mpf, ``q`` the
+parameters as the working precision holds them (floats, axis tuples), ``P`` the precision
+record of mcwarp.accuracy; ``pdf(w, q, P)`` and ``inverse(w, q, P)`` take the produced
+point as a list of three mpf.  ``SWEEPS`` lists the accuracy-table rows, stiff ones
+included; ``limit`` names the rows where a bound cannot hold (conditioning);
+``lobe_axis`` gives the exact unit axis a direction is measured about.
+"""
+from __future__ import annotations
+
+import math
+
+import mpmath
+
+mp = mpmath.mp
+
+# --------------------------------------------------------------------------- helpers
+
+
+def _mpf(x):
+    return mpmath.mpf(x)
+
+
+def _clamp01(u):
+    return min(max(u, _mpf(0)), _mpf(1))
+
+
+def _clamp_open(u, P):
+    return min(max(u, _mpf(0)), P.one_minus)
+
+
+def _az_unit(phi, P):
+    u = phi / (2 * mp.pi)
+    return _clamp_open(u + 1 if u < 0 else u, P)
+
+
+def _polar(s, z, phi):
+    return [s * mpmath.cos(phi), s * mpmath.sin(phi), z]
+
+
+def _unit(w):
+    n = mpmath.sqrt(sum(c * c for c in w))
+    return [c / n for c in w]
+
+
+def _frame(n):
+    """The Duff et al. 2017 frame (s, t, n) of a unit n, exactly."""
+    sign = _mpf(1) if n[2] >= 0 else _mpf(-1)
+    a = -1 / (sign + n[2])
+    b = n[0] * n[1] * a
+    return ([1 + sign * n[0] * n[0] * a, sign * b, -sign * n[0]], [b, sign + n[1] * n[1] * a, -n[1]], n)
+
+
+def _to_world(f, v):
+    return [v[0] * f[0][i] + v[1] * f[1][i] + v[2] * f[2][i] for i in range(3)]
+
+
+def _to_local(f, w):
+    return [sum(w[i] * f[k][i] for i in range(3)) for k in range(3)]
+
+
+def _axis_of(q):
+    """The unit axis of a parameter tuple whose last entry is the axis (exactly normalised)."""
+    return _unit([_mpf(c) for c in q[-1]])
+
+
+_PLUS_Z = [_mpf(0), _mpf(0), _mpf(1)]
+
+
+def _t_about(w, axis):
+    """1 - cos of the angle between the (normalised) point and the unit axis, and
+    1 + cos, both exact."""
+    c = sum(a * b for a, b in zip(_unit(w), axis))
+    return 1 - c, 1 + c
+
+
+def _azimuth_about(w, axis):
+    if axis is _PLUS_Z:
+        return mpmath.atan2(w[1], w[0])
+    loc = _to_local(_frame(axis), _unit(w))
+    return mpmath.atan2(loc[1], loc[0])
+
+
+def _dir(t, s, u1, axis):
+    """The direction at t = 1 - cos, s = 1 + cos and azimuth sample u1 about the axis."""
+    local = _polar(mpmath.sqrt(t * s), 1 - t, 2 * mp.pi * _clamp01(u1))
+    return local if axis is _PLUS_Z else _to_world(_frame(axis), local)
+
+
+# --------------------------------------------------------------------------- vMF
+
+def _vmf_t(u0, kappa, P):
+    """The exact inverse cdf of t = 1 - cos(theta) at the clamped sample."""
+    v = _clamp_open(u0, P)
+    if kappa == 0:
+        return 2 * v
+    x = v * mpmath.expm1(-2 * kappa)
+    if x >= -0.5:
+        return -mpmath.log1p(x) / kappa
+    return -mpmath.log((1 - v) + v * mpmath.exp(-2 * kappa)) / kappa
+
+
+def _vmf_fwd(u, kappa, axis, P):
+    t = _vmf_t(u[0], kappa, P)
+    return _dir(t, 2 - t, u[1], axis)
+
+
+def _vmf_pdf(w, kappa, axis, P):
+    t, _ = _t_about(w, axis)
+    if kappa == 0:
+        return 1 / (4 * mp.pi)
+    return kappa / (2 * mp.pi * -mpmath.expm1(-2 * kappa)) * mpmath.exp(-kappa * t)
+
+
+def _vmf_inv(w, kappa, axis, P):
+    t, _ = _t_about(w, axis)
+    u0 = t / 2 if kappa == 0 else mpmath.expm1(-kappa * t) / mpmath.expm1(-2 * kappa)
+    return [_clamp_open(u0, P), _az_unit(_azimuth_about(w, axis), P)]
+
+
+# --------------------------------------------------------------------------- HG
+
+def _hg_ts(u0, g, P):
+    """t = 1 - cos and s = 1 + cos of the exact inverse cdf at the clamped sample."""
+    v = _clamp_open(u0, P)
+    c = 1 + g - 2 * g * v
+    t = 2 * v * (1 - g) ** 2 * (1 + g - g * v) / c**2
+    s = 2 * (1 - v) * (1 + g) ** 2 * (1 - g * v) / c**2
+    return t, s
+
+
+def _hg_fwd(u, g, axis, P):
+    t, s = _hg_ts(u[0], g, P)
+    return _dir(t, s, u[1], axis)
+
+
+def _hg_pdf(w, g, axis, P):
+    t, s = _t_about(w, axis)
+    d = 1 + g * g - 2 * g * (1 - t)
+    return (1 - g * g) / (4 * mp.pi * d * mpmath.sqrt(d))
+
+
+def _hg_inv(w, g, axis, P):
+    t, s = _t_about(w, axis)
+    if g == 0:
+        u0 = t / 2
+    else:
+        d = 1 + g * g - 2 * g * (1 - t)
+        u0 = (1 + g) / (2 * g) * (1 - (1 - g) / mpmath.sqrt(d))
+    return [_clamp_open(u0, P), _az_unit(_azimuth_about(w, axis), P)]
+
+
+# --------------------------------------------------------------------------- equal-area sphere
+
+def _ea_fwd(u, P):
+    """Clarberg's octahedral map (PBRT-v4 EqualAreaSquareToSphere), exactly."""
+    a, b = 2 * _clamp01(u[0]) - 1, 2 * _clamp01(u[1]) - 1
+    ap, bp = abs(a), abs(b)
+    sd = 1 - (ap + bp)
+    r = 1 - abs(sd)
+    phi = (1 if r == 0 else (bp - ap) / r + 1) * mp.pi / 4
+    z = (1 - r * r) * (1 if sd >= 0 else -1)
+    st = r * mpmath.sqrt(2 - r * r)
+    return [mpmath.cos(phi) * st * (1 if a >= 0 else -1), mpmath.sin(phi) * st * (1 if b >= 0 else -1), z]
+
+
+def _ea_inv(w, P):
+    """PBRT-v4 EqualAreaSphereToSquare with the exact atan, exactly; on the folded edges
+    (x or y = 0 on the lower half) the side u < 1/2, as the C code returns."""
+    w = _unit(w)
+    x, y, z = abs(w[0]), abs(w[1]), abs(w[2])
+    r = mpmath.sqrt(1 - z)
+    tau = mpmath.atan2(y, x) / (mp.pi / 2)  # in [0, 1]
+    vv = tau * r
+    uu = r - vv
+    if w[2] < 0:
+        uu, vv = 1 - vv, 1 - uu
+    ux = (uu if w[0] > 0 else -uu) if w[2] < 0 else (uu if w[0] >= 0 else -uu)
+    uy = (vv if w[1] > 0 else -vv) if w[2] < 0 else (vv if w[1] >= 0 else -vv)
+    return [_clamp_open((ux + 1) / 2, P), _clamp_open((uy + 1) / 2, P)]
+
+
+REFERENCES = {
+    "square_to_von_mises_fisher": (
+        lambda u, q, P: _vmf_fwd(u, _mpf(q[0]), _PLUS_Z, P),
+        lambda w, q, P: _vmf_pdf(w, _mpf(q[0]), _PLUS_Z, P),
+        lambda w, q, P: _vmf_inv(w, _mpf(q[0]), _PLUS_Z, P),
+    ),
+    "square_to_von_mises_fisher_axis": (
+        lambda u, q, P: _vmf_fwd(u, _mpf(q[0]), _axis_of(q), P),
+        lambda w, q, P: _vmf_pdf(w, _mpf(q[0]), _axis_of(q), P),
+        lambda w, q, P: _vmf_inv(w, _mpf(q[0]), _axis_of(q), P),
+    ),
+    "square_to_henyey_greenstein": (
+        lambda u, q, P: _hg_fwd(u, _mpf(q[0]), _PLUS_Z, P),
+        lambda w, q, P: _hg_pdf(w, _mpf(q[0]), _PLUS_Z, P),
+        lambda w, q, P: _hg_inv(w, _mpf(q[0]), _PLUS_Z, P),
+    ),
+    "square_to_henyey_greenstein_axis": (
+        lambda u, q, P: _hg_fwd(u, _mpf(q[0]), _axis_of(q), P),
+        lambda w, q, P: _hg_pdf(w, _mpf(q[0]), _axis_of(q), P),
+        lambda w, q, P: _hg_inv(w, _mpf(q[0]), _axis_of(q), P),
+    ),
+    "square_to_uniform_sphere_equal_area": (
+        lambda u, q, P: _ea_fwd(u, P),
+        lambda w, q, P: 1 / (4 * mp.pi),
+        lambda w, q, P: _ea_inv(w, P),
+    ),
+}
+
+#: Warps whose directions are about an arbitrary axis, in world coordinates.
+WORLD_FRAME = ("square_to_von_mises_fisher_axis", "square_to_henyey_greenstein_axis")
+
+# --------------------------------------------------------------------------- sweeps
+
+KAPPAS = (0.0, 1e-8, 1e-6, 1e-3, 1.0, 10.0, 1e3, 1e5, 1e7)
+GS = (-0.9999, -0.999, -0.5, -1e-4, -1e-6, 0.0, 1e-6, 1e-4, 0.5, 0.999, 0.9999)
+AXES = {
+    "near -z": (1e-8, 0.0, -1.0),
+    "oblique": (0.36, 0.48, 0.8),
+    "trap": (0.3, 0.2, 0.9),
+}
+
+SWEEPS = (
+    [("square_to_von_mises_fisher", f"kappa={k:g}", (k,)) for k in KAPPAS]
+    + [("square_to_von_mises_fisher_axis", f"kappa={k:g}, axis {name}", (k, a))
+       for name, a in AXES.items() for k in (0.0, 1e-6, 10.0, 1e7)]
+    + [("square_to_uniform_sphere_equal_area", "", ())]
+    + [("square_to_henyey_greenstein", f"g={g:g}", (g,)) for g in GS]
+    + [("square_to_henyey_greenstein_axis", f"g={g:g}, axis {name}", (g, a))
+       for name, a in AXES.items() for g in (-0.9999, 0.0, 0.5, 0.9999)]
+)
+
+
+def lobe_axis(stem, params):
+    """The exact unit axis the warp's directions are measured about (None: +z)."""
+    if stem in WORLD_FRAME:
+        return _axis_of(params)
+    return None
+
+
+def limit(stem, label, tag, metric):
+    """Why a bound cannot hold for a row (conditioning, not sloppiness), or None."""
+    return None
