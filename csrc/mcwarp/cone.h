@@ -7,6 +7,7 @@
 #define MCWARP_CONE_H
 
 #include "mcwarp/common.h"
+#include "mcwarp/frame.h" /* the basis about a cone axis */
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"

@@ -130,7 +130,15 @@
       "PBRT-v4, Sec. A.5.4 (SampleUniformCone), written in 1 - cos")                   \
     X(square_to_uniform_cap, cone, 2, 3, MCW_P_ONE_MINUS_COS, 1, uniform_cap_to_square, \
       solid_angle, sphere, "uniform direction in the cap 1 - cos(theta) <= t_max about +z", \
-      "PBRT-v4, Sec. A.5.4 (SampleUniformCone), written in 1 - cos")
+      "PBRT-v4, Sec. A.5.4 (SampleUniformCone), written in 1 - cos")                   \
+    X(square_to_uniform_cone_axis, cone, 2, 3, MCW_P_HALF_ANGLE_AXIS, 1,               \
+      uniform_cone_axis_to_square, solid_angle, sphere,                                \
+      "uniform direction in a cone (spherical cap) about a given axis",                \
+      "PBRT-v4, Sec. A.5.4, in 1 - cos; frame of T. Duff et al., Building an Orthonormal Basis, Revisited, JCGT 6(1), 2017") \
+    X(square_to_uniform_cap_axis, cone, 2, 3, MCW_P_ONE_MINUS_COS_AXIS, 1,             \
+      uniform_cap_axis_to_square, solid_angle, sphere,                                 \
+      "uniform direction in the cap 1 - cos(theta) <= t_max about a given axis",       \
+      "PBRT-v4, Sec. A.5.4, in 1 - cos; frame of Duff et al. 2017")
 
 #define MCW_REGISTRY_PROFILE(X)
 #define MCW_REGISTRY_TRIANGLE(X)

@@ -184,6 +184,34 @@ def _ea_inv(w, P):
     return [_clamp_open((ux + 1) / 2, P), _clamp_open((uy + 1) / 2, P)]
 
 
+# --------------------------------------------------------------------------- cones about an axis
+
+#: The angular slack of the axis forms' support test, in ulps of 1 (MCW__CONE_ANGLE_SLACK).
+CONE_ANGLE_SLACK = 4
+
+
+def _cone_t(alpha):
+    return 2 * mpmath.sin(alpha / 2) ** 2
+
+
+def _cap_axis_fwd(u, t_max, two_minus, axis, P):
+    v = _clamp_open(u[0], P)
+    t = v * t_max
+    return _dir(t, two_minus + (1 - v) * t_max, u[1], axis)
+
+
+def _cap_axis_pdf(w, t_max, axis, P):
+    t, _ = _t_about(w, axis)
+    d = CONE_ANGLE_SLACK * P.eps
+    lim = t_max * (1 + P.slack) + mpmath.sqrt(t_max * (2 - t_max)) * d + d * d / 2
+    return 1 / (2 * mp.pi * t_max) if t <= lim else _mpf(0)
+
+
+def _cap_axis_inv(w, t_max, axis, P):
+    t, _ = _t_about(w, axis)
+    return [_clamp_open(t / t_max, P), _az_unit(_azimuth_about(w, axis), P)]
+
+
 REFERENCES = {
     "square_to_von_mises_fisher": (
         lambda u, q, P: _vmf_fwd(u, _mpf(q[0]), _PLUS_Z, P),
@@ -210,10 +238,22 @@ REFERENCES = {
         lambda w, q, P: 1 / (4 * mp.pi),
         lambda w, q, P: _ea_inv(w, P),
     ),
+    "square_to_uniform_cone_axis": (
+        lambda u, q, P: _cap_axis_fwd(u, _cone_t(_mpf(q[0])), 2 * mpmath.cos(_mpf(q[0]) / 2) ** 2,
+                                      _axis_of(q), P),
+        lambda w, q, P: _cap_axis_pdf(w, _cone_t(_mpf(q[0])), _axis_of(q), P),
+        lambda w, q, P: _cap_axis_inv(w, _cone_t(_mpf(q[0])), _axis_of(q), P),
+    ),
+    "square_to_uniform_cap_axis": (
+        lambda u, q, P: _cap_axis_fwd(u, _mpf(q[0]), 2 - _mpf(q[0]), _axis_of(q), P),
+        lambda w, q, P: _cap_axis_pdf(w, _mpf(q[0]), _axis_of(q), P),
+        lambda w, q, P: _cap_axis_inv(w, _mpf(q[0]), _axis_of(q), P),
+    ),
 }
 
 #: Warps whose directions are about an arbitrary axis, in world coordinates.
-WORLD_FRAME = ("square_to_von_mises_fisher_axis", "square_to_henyey_greenstein_axis")
+WORLD_FRAME = ("square_to_von_mises_fisher_axis", "square_to_henyey_greenstein_axis",
+               "square_to_uniform_cone_axis", "square_to_uniform_cap_axis")
 
 # --------------------------------------------------------------------------- sweeps
 
@@ -225,11 +265,18 @@ AXES = {
     "trap": (0.3, 0.2, 0.9),
 }
 
+CONE_HALF_ANGLES = (1e-7, 1e-5, 1e-3, 0.1, math.pi / 2, math.pi - 1e-6)
+CONE_AXES = dict(AXES, **{"-z": (0.0, 0.0, -1.0)})
+
 SWEEPS = (
     [("square_to_von_mises_fisher", f"kappa={k:g}", (k,)) for k in KAPPAS]
     + [("square_to_von_mises_fisher_axis", f"kappa={k:g}, axis {name}", (k, a))
        for name, a in AXES.items() for k in (0.0, 1e-6, 10.0, 1e7)]
     + [("square_to_uniform_sphere_equal_area", "", ())]
+    + [("square_to_uniform_cone_axis", f"alpha={a:.3g}, axis {name}", (a, ax))
+       for name, ax in CONE_AXES.items() for a in CONE_HALF_ANGLES]
+    + [("square_to_uniform_cap_axis", f"t={2 * math.sin(a / 2) ** 2:.3g} (alpha={a:.3g}), axis {name}",
+        (2 * math.sin(a / 2) ** 2, ax)) for name, ax in CONE_AXES.items() for a in CONE_HALF_ANGLES]
     + [("square_to_henyey_greenstein", f"g={g:g}", (g,)) for g in GS]
     + [("square_to_henyey_greenstein_axis", f"g={g:g}, axis {name}", (g, a))
        for name, a in AXES.items() for g in (-0.9999, 0.0, 0.5, 0.9999)]
@@ -243,6 +290,39 @@ def lobe_axis(stem, params):
     return None
 
 
+_PARAMS = {(stem, label): params for stem, label, params in SWEEPS}
+
+_WORLD_NOTE = (
+    "a direction about an arbitrary axis is stored in world coordinates, each component to "
+    "an ulp of 1, and the axis the C code works with is the parameter normalised in the "
+    "working precision, itself a unit vector only to an ulp (its direction differs from the "
+    "exactly normalised axis of the reference by up to about eps): the angle to the axis, "
+    "hence sin(theta) and t = 1 - cos, and the azimuth about it are known only to ~eps "
+    "absolute, so sin(theta) has a relative error ~eps / sin(theta), u.x moves by "
+    "2 pi pdf sin(theta) eps and u.y by eps / (2 pi sin(theta)); a narrow lobe or cone "
+    "(sin(theta) ~ 1e-7 ... 1e-3) loses that many ulps of u, not of direction")
+_VMF_NOTE = (
+    "exp(-kappa t) is ill-conditioned in t: a relative error e of the point's t = 1 - cos "
+    "becomes kappa t e in the pdf (kappa t up to 16.6 at u = 1 - 2^-24, 36.7 at 1 - 2^-53, "
+    "and t from (x^2 + y^2) / (1 + z) or the cross product carries 1 - 3 ulps); about an "
+    "arbitrary axis t also carries the axis' rounding, kappa sin(theta) eps relative "
+    "(sqrt(2 kappa * kappa t) eps: 1e4 ulps at kappa = 1e7); the pdf is exact to a few "
+    "ulps of the rounded point's own t")
+_HG_NOTE = (
+    "the pdf (1 - g^2) / (4 pi D^1.5), D = (1 - g)^2 + 2 g t, moves by 3 g dt / D relative "
+    "when t moves by dt; about an arbitrary axis dt ~ sin(theta) eps (the axis normalised "
+    "in the working precision, see the sin/inverse note), which near a sharp lobe "
+    "(|g| = 0.9999: D ~ 1e-8, sin(theta) ~ 1e-4) is ~3e4 eps; with the working-precision "
+    "axis itself the pdf is within 5 ulps")
+
+
 def limit(stem, label, tag, metric):
     """Why a bound cannot hold for a row (conditioning, not sloppiness), or None."""
+    params = _PARAMS.get((stem, label))
+    if stem in WORLD_FRAME and metric in ("sin", "inverse"):
+        return _WORLD_NOTE
+    if metric == "pdf" and stem.startswith("square_to_von_mises_fisher") and params and params[0] >= 10:
+        return _VMF_NOTE
+    if metric == "pdf" and stem == "square_to_henyey_greenstein_axis" and params and abs(params[0]) >= 0.99:
+        return _HG_NOTE
     return None

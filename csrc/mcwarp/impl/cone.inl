@@ -89,3 +89,99 @@ static inline MCW_T MCW_FN(mcw_square_to_uniform_cone_pdf)(MCW_VEC3 w, MCW_T hal
 static inline MCW_VEC2 MCW_FN(mcw_uniform_cone_to_square)(MCW_VEC3 w, MCW_T half_angle) {
     return MCW_FN(mcw_uniform_cap_to_square)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle));
 }
+
+/* ---------------------------------------------------------------- cones about an axis
+ *
+ * A cone or cap about a unit axis is the +z form rotated by the frame of T. Duff et al.,
+ * "Building an Orthonormal Basis, Revisited", JCGT 6(1), 2017.  Its pdf must accept every
+ * sample the rotation produces, and a direction in world coordinates holds its angle to
+ * an arbitrary axis only to about an ulp of 1, whatever the cone's size: each world
+ * component is rounded (and the frame is orthonormal only to a few ulps), which moves the
+ * direction by an angle d <= c eps in any direction.  Near the edge theta_max that moves
+ * t = 1 - cos(theta) by
+ *     t(theta_max + d) - t_max = sin(theta_max) d + cos(theta_max) d^2 / 2 + ...
+ *                             <= sin(theta_max) d + d^2 / 2,
+ * an error relative to t_max of about 2 d / theta_max for small cones: 2e-4 for a
+ * 1e-3 rad cone in float32, where the +z form's 8-ulp relative slack (1e-6) rejects
+ * about 1 in 1e5 samples (pdf 0).  So the support test of the axis forms widens t_max by
+ * this angular term, with d = MCW__CONE_ANGLE_SLACK = 8 eps (the worst angle error measured
+ * over 1e7 float32 samples is below 2 eps; tests/test_lobes.py), besides the relative
+ * slack:
+ *     t <= t_max (1 + 8 eps) + sin(theta_max) 8 eps + (8 eps)^2 / 2,
+ * with sin(theta_max) = sqrt(t_max (2 - t_max)) and t = mcw_one_minus_cos(w, axis).  The
+ * widening is below 1e-9 relative in float64 for cones down to 1e-6 rad; in float32 it is
+ * 2 d / theta_max relative (2e-3 at 1e-3 rad, 20 % at 1e-5 rad, where float32 cannot
+ * place a direction about an oblique axis to better than 10 % of the cone anyway).
+ */
+#define MCW__CONE_ANGLE_SLACK (MCW_R(4.0) * MCW_EPS)
+
+/* t_max widened by the relative slack and the angular slack above (NaN stays NaN). */
+static inline MCW_T MCW_FN(mcw__cap_axis_limit)(MCW_T t_max) {
+    MCW_T s2 = t_max * (2 - t_max);
+    MCW_T d = MCW__CONE_ANGLE_SLACK;
+    return t_max * (1 + MCW_SUPPORT_SLACK) + MCW_SQRT(s2 > 0 ? s2 : MCW_R(0.0)) * d +
+           MCW_R(0.5) * d * d;
+}
+
+/* Density of the cap t <= t_max about the unit axis (see above); NaN for a NaN t_max. */
+static inline MCW_T MCW_FN(mcw__cap_axis_pdf)(MCW_VEC3 w, MCW_T t_max, MCW_VEC3 axis) {
+    MCW_T t = MCW_FN(mcw_one_minus_cos)(w, axis);
+    return t <= MCW_FN(mcw__cap_axis_limit)(t_max)
+               ? MCW_INV_2PI / t_max
+               : (t_max == t_max ? MCW_R(0.0) : MCW_NAN);
+}
+
+/* Inverse of the cap t <= t_max about the unit axis, in [0, 1 - ulp]^2. */
+static inline MCW_VEC2 MCW_FN(mcw__cap_axis_to_square)(MCW_VEC3 w, MCW_T t_max, MCW_VEC3 axis) {
+    MCW_VEC3 l = MCW_FN(mcw_frame_to_local)(MCW_FN(mcw_frame_from_normal)(axis), w);
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(MCW_FN(mcw_one_minus_cos)(w, axis) / t_max),
+                                 MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(l.y, l.x)));
+}
+
+/** Uniform direction in the spherical cap 1 - cos(theta) <= one_minus_cos about a unit
+ *  axis (density per unit solid angle 1 / (2 pi one_minus_cos)): the +z cap of
+ *  mcw_square_to_uniform_cap rotated by the Duff et al. 2017 frame of the axis.  The axis
+ *  must be unit length (the batch API normalises it); one_minus_cos in (0, 2], else NaN. */
+static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cap_axis)(MCW_VEC2 u, MCW_T one_minus_cos,
+                                                              MCW_VEC3 axis) {
+    return MCW_FN(mcw_frame_to_world)(MCW_FN(mcw_frame_from_normal)(axis),
+                                      MCW_FN(mcw_square_to_uniform_cap)(u, one_minus_cos));
+}
+
+/** Density of mcw_square_to_uniform_cap_axis per unit solid angle: 1 / (2 pi t_max) where
+ *  t = mcw_one_minus_cos(w, axis) <= t_max (1 + 8 eps) + sin(theta_max) 8 eps + 32 eps^2,
+ *  the angular slack of world coordinates (see above), else 0. */
+static inline MCW_T MCW_FN(mcw_square_to_uniform_cap_axis_pdf)(MCW_VEC3 w, MCW_T one_minus_cos,
+                                                               MCW_VEC3 axis) {
+    return MCW_FN(mcw__cap_axis_pdf)(w, MCW_FN(mcw__cap_t)(one_minus_cos), axis);
+}
+
+/** Inverse of mcw_square_to_uniform_cap_axis: u = (t / t_max, phi / 2pi) in [0, 1 - ulp]^2,
+ *  t from mcw_one_minus_cos, phi the azimuth in the axis frame (seam at phi = 0);
+ *  directions outside the cap clamp to u.x = 1 - ulp. */
+static inline MCW_VEC2 MCW_FN(mcw_uniform_cap_axis_to_square)(MCW_VEC3 w, MCW_T one_minus_cos,
+                                                              MCW_VEC3 axis) {
+    return MCW_FN(mcw__cap_axis_to_square)(w, MCW_FN(mcw__cap_t)(one_minus_cos), axis);
+}
+
+/** Uniform direction in the cone of the given half-angle about a unit axis (density per
+ *  unit solid angle 1 / (2 pi (1 - cos alpha))): the +z cone of mcw_square_to_uniform_cone
+ *  rotated by the Duff et al. 2017 frame.  half_angle in (0, pi], else NaN. */
+static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cone_axis)(MCW_VEC2 u, MCW_T half_angle,
+                                                               MCW_VEC3 axis) {
+    return MCW_FN(mcw_frame_to_world)(MCW_FN(mcw_frame_from_normal)(axis),
+                                      MCW_FN(mcw_square_to_uniform_cone)(u, half_angle));
+}
+
+/** Density of mcw_square_to_uniform_cone_axis per unit solid angle (see the cap's). */
+static inline MCW_T MCW_FN(mcw_square_to_uniform_cone_axis_pdf)(MCW_VEC3 w, MCW_T half_angle,
+                                                                MCW_VEC3 axis) {
+    return MCW_FN(mcw__cap_axis_pdf)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle), axis);
+}
+
+/** Inverse of mcw_square_to_uniform_cone_axis, in [0, 1 - ulp]^2 (see the cap's). */
+static inline MCW_VEC2 MCW_FN(mcw_uniform_cone_axis_to_square)(MCW_VEC3 w, MCW_T half_angle,
+                                                               MCW_VEC3 axis) {
+    return MCW_FN(mcw__cap_axis_to_square)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle), axis);
+}
+#undef MCW__CONE_ANGLE_SLACK
