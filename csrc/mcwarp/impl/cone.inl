@@ -103,15 +103,20 @@ static inline MCW_VEC2 MCW_FN(mcw_uniform_cone_to_square)(MCW_VEC3 w, MCW_T half
  *                             <= sin(theta_max) d + d^2 / 2,
  * an error relative to t_max of about 2 d / theta_max for small cones: 2e-4 for a
  * 1e-3 rad cone in float32, where the +z form's 8-ulp relative slack (1e-6) rejects
- * about 1 in 1e5 samples (pdf 0).  So the support test of the axis forms widens t_max by
- * this angular term, with d = MCW__CONE_ANGLE_SLACK = 8 eps (the worst angle error measured
- * over 1e7 float32 samples is below 2 eps; tests/test_lobes.py), besides the relative
- * slack:
- *     t <= t_max (1 + 8 eps) + sin(theta_max) 8 eps + (8 eps)^2 / 2,
+ * about 1 in 1e5 samples (pdf 0; about 1 in 1000 at 1e-5 rad).  So the support test of the axis
+ * forms widens t_max by this angular term, besides the relative slack:
+ *     t <= t_max (1 + 8 eps) + sin(theta_max) d + d^2 / 2,   d = 4 eps,
  * with sin(theta_max) = sqrt(t_max (2 - t_max)) and t = mcw_one_minus_cos(w, axis).  The
- * widening is below 1e-9 relative in float64 for cones down to 1e-6 rad; in float32 it is
- * 2 d / theta_max relative (2e-3 at 1e-3 rad, 20 % at 1e-5 rad, where float32 cannot
- * place a direction about an oblique axis to better than 10 % of the cone anyway).
+ * bound d: each world component is a three-term sum l.x s + l.y t + l.z n, rounded to
+ * within about 1.5 eps, which moves the direction by at most sqrt(3) 1.5 eps = 2.6 eps;
+ * the frame's own non-orthogonality and the rounding of the local sample change theta
+ * only relatively (a few ulps of t, which the relative slack and the angular term, at
+ * least 2 d / pi = 2.5 eps relative, both cover).  Measured (tests/test_lobes.py and the
+ * accuracy sweeps): the worst angle beyond the edge is 0.52 eps, over 4e6 samples next
+ * to the edge per axis and size, in both precisions.  The widening is 2 d / theta_max
+ * relative in t: 2e-9 at 1e-6 rad in float64; in float32 1e-3 at 1e-3 rad and 10 % at
+ * 1e-5 rad, where float32 cannot place a direction about an oblique axis to better than
+ * a few % of the cone anyway.  The pdf stays exactly 1 / (2 pi t_max) inside.
  */
 #define MCW__CONE_ANGLE_SLACK (MCW_R(4.0) * MCW_EPS)
 
@@ -149,8 +154,8 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cap_axis)(MCW_VEC2 u, MCW_T 
 }
 
 /** Density of mcw_square_to_uniform_cap_axis per unit solid angle: 1 / (2 pi t_max) where
- *  t = mcw_one_minus_cos(w, axis) <= t_max (1 + 8 eps) + sin(theta_max) 8 eps + 32 eps^2,
- *  the angular slack of world coordinates (see above), else 0. */
+ *  t = mcw_one_minus_cos(w, axis) <= t_max (1 + 8 eps) + sin(theta_max) 4 eps + 8 eps^2,
+ *  the angular slack of world coordinates (see above), else 0; NaN for a bad size. */
 static inline MCW_T MCW_FN(mcw_square_to_uniform_cap_axis_pdf)(MCW_VEC3 w, MCW_T one_minus_cos,
                                                                MCW_VEC3 axis) {
     return MCW_FN(mcw__cap_axis_pdf)(w, MCW_FN(mcw__cap_t)(one_minus_cos), axis);
