@@ -418,6 +418,40 @@ def test_plus_z_cone_keeps_its_relative_slack():
         assert mcwarp.square_to_uniform_cone_axis_pdf(w, 1e-3, (0.0, 0.0, 1.0))[0] > 0
 
 
+# --------------------------------------------------------------------------- float32 against float64
+
+F32_F64 = (
+    [("square_to_von_mises_fisher", (k,)) for k in (0.0, 1e-8, 1e-6, 1e-3, 10.0, 1e3, 1e5, 1e7)]
+    + [("square_to_von_mises_fisher_axis", (k, AXES["near -z"])) for k in (1e-6, 1e7)]
+    + [("square_to_henyey_greenstein", (float(np.float32(g)),)) for g in GS]
+    + [("square_to_henyey_greenstein_axis", (float(np.float32(g)), TRAP_AXIS)) for g in (-0.9999, 0.5)]
+    + [("square_to_uniform_sphere_equal_area", ())]
+    + [("square_to_uniform_cone_axis", (a, AXES["-z"])) for a in (1e-7, 1e-3, math.pi - 1e-6)]
+    + [("square_to_uniform_cap_axis", (float(np.float32(t)), AXES["-z"])) for t in (5e-15, 1.0, 2.0)]
+)
+
+
+@pytest.mark.parametrize("stem, params", F32_F64, ids=[f"{s[10:]}{list(p)[:1]}" for s, p in F32_F64])
+def test_float32_matches_float64(stem, params):
+    """The same (float32-exact) u and parameters in both precisions: directions within
+    8 float32 ulps of 1 (u.x = 1 is left out: it clamps to 1 - 2^-24 and 1 - 2^-53, a
+    different sample by design); pdfs within 1e-4 relative away from lobe tails."""
+    rng = np.random.default_rng(seed_of("f32 f64", stem, params))
+    u = np.concatenate([edge_grid(np.float32), rng.random((20_000, 2), dtype=np.float32)])
+    u = u[u[:, 0] < 1]
+    fwd, pdf = W[stem].forward, W[stem].pdf
+    x32, x64 = fwd(u, *params), fwd(u.astype(np.float64), *params)
+    assert np.all(np.isfinite(x32)) and np.all(np.isfinite(x64))
+    assert np.max(np.abs(x32.astype(np.float64) - x64)) <= 8 * 2.0**-23
+    p32, p64 = pdf(x32, *params).astype(np.float64), pdf(x64, *params)
+    body = u[:, 0] < 0.99
+    # (about an oblique axis a sharp lobe's pdf follows the float32 point's angle, known
+    # to ~eps: 3 g sin(theta) eps / D or kappa sin(theta) eps relative, see limit())
+    sharp = stem.endswith("_axis") and (abs(params[0]) >= 0.99 if "henyey" in stem else params[0] > 1e3)
+    if "cone" not in stem and "cap" not in stem and not sharp:
+        assert np.max(np.abs(p32[body] / p64[body] - 1)) <= 1e-4
+
+
 # --------------------------------------------------------------------------- chi-square and power
 
 def _case(stem, params, dtype, pdf_params=None, pdf_scale=1.0, sample_params=None):
