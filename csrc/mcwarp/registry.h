@@ -151,6 +151,7 @@
       von_mises_fisher_axis_to_square, solid_angle, sphere,                            \
       "direction from the von Mises-Fisher distribution about a given axis",           \
       "Jakob 2012; frame of T. Duff et al., Building an Orthonormal Basis, Revisited, JCGT 6(1), 2017")
+
 #define MCW_REGISTRY_HG(X)                                                             \
     X(square_to_henyey_greenstein, hg, 2, 3, MCW_P_G, 1, henyey_greenstein_to_square,  \
       solid_angle, sphere,                                                             \
