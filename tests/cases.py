@@ -202,10 +202,34 @@ class Case:
     def lobe_t(self, tail=1e-3):
         """t about the axis containing all but `tail` of the mass (Phong lobes), else
         the support: the cap that chi-square bins are laid over."""
+        kappa = self.kw.get("kappa")
+        if kappa is not None and kappa > 0:  # vMF: 1 - F(t) = tail at this t
+            return min(self.support_t, -math.log(tail + (1 - tail) * math.exp(-2 * kappa)) / kappa)
         n = self.kw.get("exponent")
         if n is None:
             return self.support_t
         return min(1.0, -math.expm1(math.log(tail) / (n + 1.0)))
+
+    @property
+    def world_axis(self):
+        """True for a warp about an axis that is not +-z: its directions are stored in world
+        coordinates, which hold the angle to the axis only to ~eps absolute."""
+        a = self.kw.get("axis")
+        return a is not None and (abs(a[0]) > 0 or abs(a[1]) > 0) and abs(a[2]) < 1 - 1e-6
+
+    def angular_radius(self):
+        """The angular radius of the lobe or support about the axis (radians)."""
+        t = self.lobe_t()
+        return 2 * math.asin(min(1.0, math.sqrt(t / 2)))
+
+    def resolved(self, dtype):
+        """Whether the distribution is resolved by the directions `dtype` can store: about
+        an oblique axis, a cone or lobe less than 200 ulps of 1 across (float32 cones of
+        1e-5 rad and below) is a handful of representable directions wide, whose lattice a
+        chi-square test of 1e6 samples sees; its samples are still correct to rounding and
+        of pdf > 0 (checked for every case), but its distribution, integral and round trip
+        are tested only where it is resolved."""
+        return not self.world_axis or self.angular_radius() >= 200 * float(np.finfo(dtype).eps)
 
     def uniform(self, rng, n, dtype=np.float64):
         """n uniform samples u of the warp's input dimension ((n,) for 1-D warps)."""

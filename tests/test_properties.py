@@ -45,13 +45,17 @@ def test_any_u_gives_a_valid_sample(case, dtype, u0, u1):
     # rounding, or u = 1 coming back as 1 - ulp) moves the point by about
     # e / sqrt(d + e) at distance d from the edge.  Points far from the origin (tails of
     # unbounded warps) hold their coordinates to eps |x|, and where the map stretches u
-    # (density p small) an error e in u moves the point by about e / p (1-D) or
-    # e / sqrt(p) (planar).
+    # (density p small) an error e in u moves the point by about e / p (1-D), e / sqrt(p)
+    # (planar), or e / (2 pi p sin(theta)) along theta (directions about an axis).
     eps = float(np.finfo(dtype).eps)
     d = float(np.min(np.minimum(u, 1 - u)))
     tol = POINT_TOL[dtype] + 4 * eps / np.sqrt(d + eps)
+    scale = 1.0
     if not case.is_direction and case.warp.domain != "disk":
         scale = max(1.0, float(np.max(np.abs(x.astype(np.float64)))))
-        stretch = 1 / float(p[0]) if case.warp.dim_in == 1 else 1 / math.sqrt(float(p[0]))
-        tol = tol * scale + 4 * eps * max(float(np.max(u)), 2.0**-60) * stretch
+    stretch = 1 / float(p[0]) if case.warp.dim_in == 1 else 1 / math.sqrt(float(p[0]))
+    if case.is_direction:  # a polar map about the axis: d theta / d u.x = 1 / (2 pi p sin theta)
+        sin_theta = float(np.linalg.norm(np.cross(x[0].astype(np.float64), case.axis)))
+        stretch = max(stretch, 1 / (2 * math.pi * float(p[0]) * max(sin_theta, math.sqrt(eps))))
+    tol = tol * scale + 4 * eps * max(float(np.max(u)), 2.0**-60) * stretch
     assert err <= tol, f"forward(inverse(x)) - x = {err:.3g} at u = {u}"

@@ -51,7 +51,11 @@ def pdf_of(case, dtype):
 # test_pdf_integrates_to_one and the C float32-vs-float64 tests).
 
 
-CHI2_CASES = [(c, dt) for c in CASES for dt in DTYPES] + [("rejection", dt) for dt in DTYPES]
+CHI2_CASES = [(c, dt) for c in CASES for dt in DTYPES if c.resolved(dt)] + [("rejection", dt) for dt in DTYPES]
+#: (case, dtype) pairs whose distribution the stored directions cannot resolve (see
+#: cases.Case.resolved): only float32 cones of 1e-5 rad and below about oblique axes.
+UNRESOLVED = [(c, dt) for c in CASES for dt in DTYPES if not c.resolved(dt)]
+RESOLVED = [(c, dt) for c in CASES for dt in DTYPES if c.resolved(dt)]
 ALPHA_TEST = validate.sidak(ALPHA, len(CHI2_CASES))
 
 
@@ -76,8 +80,7 @@ def test_samples_are_finite_on_the_domain_with_positive_pdf(case, dtype):
     assert np.all(np.isfinite(p)) and np.all(p > 0), "a produced sample has pdf 0 or not finite"
 
 
-@pytest.mark.parametrize("dtype", DTYPES, ids=IDS.get)
-@pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
+@pytest.mark.parametrize("case, dtype", RESOLVED, ids=[f"{c.id}-{IDS[d]}" for c, d in RESOLVED])
 def test_pdf_integrates_to_one(case, dtype):
     """To 1e-6 in float64; in float32 to 1e-4.  A float32 direction about an oblique axis
     holds its angle to the axis only to about eps (an ulp of 1 per world component), so
@@ -88,6 +91,11 @@ def test_pdf_integrates_to_one(case, dtype):
     rtol, bound = (1e-7, 1e-6) if dtype is np.float64 else (1e-5, 1e-4)
     if dtype is np.float32 and "axis" in case.kw and "exponent" in case.kw:
         bound = max(bound, math.sqrt(2 * case.kw["exponent"]) * float(np.finfo(np.float32).eps))
+        rtol = bound / 10
+    if dtype is np.float32 and case.world_axis and case.support_t < 2:
+        # a cone about an oblique axis: its pdf's support is widened by an angular slack of
+        # ~4 eps (so that no rounded sample gets pdf 0), 8 eps / theta_max relative in area
+        bound = max(bound, 12 * float(np.finfo(np.float32).eps) / case.angular_radius())
         rtol = bound / 10
     kw = {"breaks": [case.support_t]} if domain.kind == "cap" and case.support_t < 1 else {}
     if case.warp.domain == "half_line" and math.isfinite(case.kw.get("x_max", math.inf)):
@@ -113,8 +121,7 @@ def test_chi2_goodness_of_fit(case, dtype):
     assert res.passed, str(res)
 
 
-@pytest.mark.parametrize("dtype", DTYPES, ids=IDS.get)
-@pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
+@pytest.mark.parametrize("case, dtype", RESOLVED, ids=[f"{c.id}-{IDS[d]}" for c, d in RESOLVED])
 def test_inverse_round_trip(case, dtype):
     """inverse(forward(u)) == u for u in [1e-3, 1 - 1e-3]^d, the azimuth compared on the
     circle.  The tolerance follows the conditioning: a direction in world coordinates
@@ -163,7 +170,7 @@ def test_inverse_round_trip(case, dtype):
     if dtype is np.float64:
         periodic = (1,) if case.is_direction or case.warp.domain == "disk" else ()
         err = validate.round_trip(lambda w: case.forward(w), lambda w: case.inverse(w), u, periodic=periodic)
-        assert np.max(err) <= 1e-9 * max(1.0, float(np.max(np.abs(x64))))
+        assert np.all(err <= np.maximum(1e-9, np.maximum(tol_x, tol_az)))
 
 
 @pytest.mark.parametrize("case", CASES, ids=lambda c: c.id)
@@ -179,7 +186,10 @@ def test_pdf_times_jacobian_is_one(case):
         u = u[np.abs(a - b) > 1e-3]
     ratio = validate.jacobian_ratio(case.forward, case.pdf, u)
     assert np.all(np.isfinite(ratio))
-    assert np.max(np.abs(ratio - 1)) <= 2e-5, f"worst {np.max(np.abs(ratio - 1)):.3g}"
+    tol = 2e-5
+    if case.world_axis:  # differences of world coordinates: rounding eps / (h theta) relative
+        tol += 8 * float(np.finfo(np.float64).eps) / (1e-6 * case.angular_radius())
+    assert np.max(np.abs(ratio - 1)) <= tol, f"worst {np.max(np.abs(ratio - 1)):.3g}"
 
 
 def test_chi2_suite_size_and_level():

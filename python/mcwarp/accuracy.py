@@ -23,8 +23,8 @@ including its clamps (u to [0, 1 - ulp], rim samples nudged to z = 2^-63 / 2^-51
 8-ulp support slack, so what is measured is rounding, not a difference of definitions.
 
 The references of the lecture's warps are below; each later module keeps its own in
-``mcwarp/_accuracy_<module>.py`` (``REFERENCES``, ``SWEEPS``, ``limit``, ``lobe_axis`` and
-optionally ``solid_angle_rows``), found by the registry's module names.  For 1-D warps and
+``mcwarp/_accuracy_<family>.py`` (``REFERENCES``, ``SWEEPS``, ``limit``, ``lobe_axis`` and
+optionally ``solid_angle_table``), every such file of the package.  For 1-D warps and
 points that are not directions (planar profiles, triangles), ``angle`` is the largest error
 of one coordinate in ulps of max(1, |x|) and ``sin`` the largest relative error of a
 coordinate (where the reference is a normal number): the tails of a normal or exponential
@@ -37,7 +37,6 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import importlib
-import importlib.util
 import math
 import os
 import sys
@@ -288,13 +287,10 @@ WORLD_FRAME = ("square_to_phong_lobe_axis",)
 
 
 def _module_references():
-    """The reference modules mcwarp/_accuracy_<module>.py of the registry's modules."""
-    out = []
-    for module in sorted({w.module for w in mcwarp.registry()}):
-        name = f"mcwarp._accuracy_{module}"
-        if importlib.util.find_spec(name) is not None:
-            out.append(importlib.import_module(name))
-    return out
+    """The reference modules mcwarp/_accuracy_<family>.py (one per family of warps)."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    names = sorted(f[:-3] for f in os.listdir(here) if f.startswith("_accuracy_") and f.endswith(".py"))
+    return [importlib.import_module(f"mcwarp.{name}") for name in names]
 
 
 MODULES = _module_references()
@@ -307,11 +303,12 @@ def _module_of(stem):
 
 
 def lobe_axis(stem, params):
-    """The axis a warp's directions are measured from (its lobe or cone axis), exact; None
-    where there is none (sin(theta) is then not measured)."""
+    """The axis a warp's directions are measured from (its lobe or cone axis), exact (a
+    family's module returns None for +z)."""
     module = _module_of(stem)
     if module is not None:
-        return module.lobe_axis(stem, params)
+        axis = module.lobe_axis(stem, params)
+        return [mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(1)] if axis is None else axis
     if stem == "square_to_phong_lobe_axis":
         return _axis_param(params)
     return [mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(1)]
