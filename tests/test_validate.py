@@ -1,26 +1,37 @@
 """Tests of mcwarp.validate against pure-numpy reference samplers and densities.
 
 Every chi-square test expected to pass runs at the per-test level given by the Sidak
-correction of a family-wise level of 0.01 over all of them (``LEVEL``), with fixed seeds,
-so the file is deterministic; the power tests must reject at that same level.
+correction of a family-wise level of 0.01 over all of them (``LEVEL``), with fixed seeds
+(``rng=``), so the file is deterministic; the power tests must reject at that same level.
 """
 import importlib.util
 import math
 import pathlib
+import subprocess
 import sys
 import warnings
 
 import numpy as np
 import pytest
+from scipy import special
+
+PACKAGE = pathlib.Path(__file__).resolve().parents[1] / "python" / "mcwarp" / "validate"
+
+
+def load_standalone(name="mcwarp_validate_standalone"):
+    """mcwarp.validate loaded by path, without mcwarp (it imports nothing from it)."""
+    spec = importlib.util.spec_from_file_location(
+        name, PACKAGE / "__init__.py", submodule_search_locations=[str(PACKAGE)])
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module
+    spec.loader.exec_module(module)
+    return module
+
 
 try:
     from mcwarp import validate
 except ImportError:  # extension not built: validate imports nothing from mcwarp
-    _PATH = pathlib.Path(__file__).resolve().parents[1] / "python" / "mcwarp" / "validate.py"
-    _SPEC = importlib.util.spec_from_file_location("mcwarp_validate_standalone", _PATH)
-    validate = importlib.util.module_from_spec(_SPEC)
-    sys.modules[_SPEC.name] = validate
-    _SPEC.loader.exec_module(validate)
+    validate = load_standalone()
 
 Domain = validate.Domain
 FAMILY_ALPHA = 0.01
@@ -149,38 +160,165 @@ def cone_pdf(half_angle, axis):
     return lambda w: np.where(t_about(w, axis) <= t_c, 1.0 / (2.0 * np.pi * t_c), 0.0)
 
 
+def ggx_sampler(alpha, axis=(0.0, 0.0, 1.0)):
+    """Isotropic GGX normals: tan^2(theta) = alpha^2 u / (1 - u), phi uniform."""
+    def sample(n, rng):
+        u = rng.random((n, 2))
+        tan2 = alpha * alpha * u[:, 0] / (1.0 - u[:, 0])
+        root = np.sqrt(1.0 + tan2)
+        t = tan2 / (root * (1.0 + root))  # 1 - 1/sqrt(1 + tan^2), without cancellation
+        return lift(t, 2.0 * np.pi * u[:, 1], axis)
+    return sample
+
+
+def ggx_pdf(alpha, axis=(0.0, 0.0, 1.0)):
+    """D(m) cos(theta_m) per unit solid angle: alpha^2 cos / (pi (alpha^2 cos^2 + sin^2)^2)."""
+    a2 = alpha * alpha
+
+    def pdf(w):
+        t = t_about(w, axis)
+        cos, sin2 = 1.0 - t, t * (2.0 - t)
+        return np.where(t < 1.0, a2 * cos / (np.pi * (a2 * cos * cos + sin2) ** 2), 0.0)
+    return pdf
+
+
+def normal_sampler(mu, sigma):
+    return lambda n, rng: rng.normal(mu, sigma, n)
+
+
+def normal_pdf(mu, sigma):
+    return lambda x: np.exp(-0.5 * ((x[:, 0] - mu) / sigma) ** 2) / (sigma * math.sqrt(2 * np.pi))
+
+
+def normal_cdf(mu, sigma):
+    return lambda x: special.ndtr((np.asarray(x) - mu) / sigma)
+
+
+def exponential_pdf(scale, shift=0.0):
+    def pdf(x):
+        z = (x[:, 0] - shift) / scale
+        return np.where(z >= 0.0, np.exp(-np.maximum(z, 0.0)) / scale, 0.0)
+    return pdf
+
+
+def exponential_cdf(scale):
+    return lambda x: -np.expm1(-np.maximum(np.asarray(x), 0.0) / scale)
+
+
+def box_uniform(lo, hi):
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    area = float(np.prod(hi - lo))
+    sampler = lambda n, rng: rng.uniform(lo, hi, (n, 2))  # noqa: E731
+    pdf = lambda x: np.where(((x >= lo) & (x <= hi)).all(axis=1), 1.0 / area, 0.0)  # noqa: E731
+    return sampler, pdf
+
+
+def bivariate_normal(mean, sx, sy, rho):
+    """Sampler and pdf of a correlated normal in the plane."""
+    mean = np.asarray(mean, dtype=float)
+
+    def sample(n, rng):
+        z = rng.standard_normal((n, 2))
+        return mean + np.stack([sx * z[:, 0],
+                                sy * (rho * z[:, 0] + math.sqrt(1 - rho * rho) * z[:, 1])], 1)
+
+    def pdf(x):
+        a, b = (x[:, 0] - mean[0]) / sx, (x[:, 1] - mean[1]) / sy
+        q = (a * a - 2 * rho * a * b + b * b) / (1 - rho * rho)
+        return np.exp(-0.5 * q) / (2 * np.pi * sx * sy * math.sqrt(1 - rho * rho))
+    return sample, pdf
+
+
+def triangle_sampler(n, rng):
+    """Uniform barycentrics (b0, b1) = (1 - sqrt(u0), u1 sqrt(u0))."""
+    u = rng.random((n, 2))
+    s = np.sqrt(u[:, 0])
+    return np.stack([1.0 - s, u[:, 1] * s], axis=1)
+
+
+def triangle_pdf(b):
+    return np.where((b[:, 0] >= 0) & (b[:, 1] >= 0) & (b.sum(axis=1) <= 1.0), 2.0, 0.0)
+
+
+VERTICES = np.array([[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]])
+TRIANGLE_AREA = 0.5 * float(np.linalg.norm(np.cross(VERTICES[0] - VERTICES[2],
+                                                    VERTICES[1] - VERTICES[2])))
+
+
+def triangle3_sampler(n, rng):
+    b = triangle_sampler(n, rng)
+    return b[:, :1] * VERTICES[0] + b[:, 1:] * VERTICES[1] + (1 - b.sum(axis=1))[:, None] * VERTICES[2]
+
+
+def triangle3_pdf(x):
+    return np.full(len(x), 1.0 / TRIANGLE_AREA)
+
+
+def dirichlet_pdf(b):
+    """Dirichlet(2, 1, 1) on the reference triangle: 6 b0."""
+    return np.where((b[:, 0] >= 0) & (b[:, 1] >= 0) & (b.sum(axis=1) <= 1.0), 6.0 * b[:, 0], 0.0)
+
+
+def gaussian_disk(mean, sigma):
+    """A narrow isotropic normal well inside the unit disk (its mass beyond the rim ~0)."""
+    mean = np.asarray(mean, dtype=float)
+    sampler = lambda n, rng: mean + sigma * rng.standard_normal((n, 2))  # noqa: E731
+    pdf = lambda x: np.exp(-0.5 * ((x - mean) ** 2).sum(axis=1) / sigma ** 2) / (2 * np.pi * sigma ** 2)  # noqa: E731
+    return sampler, pdf
+
+
 # --------------------------------------------------------------------------- exact probabilities
 
-def cap_rows_exact(cdf, t_max, res):
-    """Exact (n_t, n_phi) cell probabilities and outer probability for a pdf symmetric about
-    the axis, from its CDF in t."""
-    n_phi, n_t = res
-    edges = np.linspace(0.0, t_max, n_t + 1)
-    rows = np.diff(cdf(edges)) / n_phi
-    return np.repeat(rows[:, None], n_phi, axis=1), 1.0 - cdf(np.array([t_max]))[0]
+def cap_cells_exact(cdf, result):
+    """Exact cell probabilities (and the outer one) of a pdf symmetric about the axis, from
+    its CDF in t, on the result's own cells (rows in t, columns in phi per row)."""
+    rows, cols = result.edges
+    row_p = np.diff(cdf(rows))
+    cells = row_p[:, None] * np.diff(cols, axis=1) / (2.0 * np.pi)
+    t_max = result.domain.t_max
+    return cells, (1.0 - cdf(np.array([t_max]))[0]) if t_max < 2.0 else 0.0
 
 
-def disk_cells_exact(res):
-    """Exact probabilities of the planar cells of the uniform disk (area / pi), by scipy quad."""
-    from scipy.integrate import quad
+def interval_cells_exact(cdf, result):
+    return np.diff(cdf(result.edges[0]))[None, :]
 
-    edges = np.linspace(-1.0, 1.0, res + 1)
-    out = np.zeros((res, res))
-    for j in range(res):
-        y0, y1 = edges[j], edges[j + 1]
-        for i in range(res):
-            x0, x1 = edges[i], edges[i + 1]
-            far = max(x0 * x0, x1 * x1) + max(y0 * y0, y1 * y1)
-            near = (0.0 if x0 * x1 <= 0 else min(x0 * x0, x1 * x1)) + \
-                   (0.0 if y0 * y1 <= 0 else min(y0 * y0, y1 * y1))
-            if far <= 1.0:
-                out[j, i] = (x1 - x0) * (y1 - y0)
-            elif near < 1.0:
-                def height(x, y0=y0, y1=y1):
-                    h = math.sqrt(max(1.0 - x * x, 0.0))
-                    return max(0.0, min(y1, h) - max(y0, -h))
-                out[j, i] = quad(height, x0, x1, limit=200, epsabs=1e-15, epsrel=1e-13)[0]
-    return out / np.pi
+
+def box_cells_exact(cdf_x, cdf_y, result):
+    """A product density: P(row) P(column in its row)."""
+    rows, cols = result.edges
+    return np.diff(cdf_y(rows))[:, None] * np.diff(cdf_x(cols), axis=1)
+
+
+def _quadrant_area(x, y):
+    """Signed area of [0, x] x [0, y] inside the unit disk (x, y of any sign)."""
+    sx, sy = np.sign(x), np.sign(y)
+    x, y = np.minimum(np.abs(x), 1.0), np.minimum(np.abs(y), 1.0)
+    u = np.sqrt(np.maximum(1.0 - y * y, 0.0))  # where the circle meets height y
+    u = np.minimum(u, x)
+    prim = lambda s: 0.5 * (s * np.sqrt(np.maximum(1.0 - s * s, 0.0)) + np.arcsin(s))  # noqa: E731
+    return sx * sy * (u * y + prim(x) - prim(u))
+
+
+def disk_cells_exact(result):
+    """Exact probabilities of the uniform disk on the result's cells (analytic areas / pi)."""
+    rows, cols = result.edges
+    y0, y1 = rows[:-1, None], rows[1:, None]
+    x0, x1 = cols[:, :-1], cols[:, 1:]
+    area = (_quadrant_area(x1, y1) - _quadrant_area(x0, y1) - _quadrant_area(x1, y0)
+            + _quadrant_area(x0, y0))
+    return area / np.pi
+
+
+def triangle_cells_exact(result):
+    """Exact probabilities of the uniform reference triangle (density 2) on the result's
+    cells: the area of [x0, x1] x [y0, y1] below x + y = 1, in closed form."""
+    rows, cols = result.edges
+    y0, y1 = rows[:-1, None], rows[1:, None]
+    x0, x1 = cols[:, :-1], cols[:, 1:]
+    full = np.clip(np.minimum(x1, 1 - y1) - x0, 0, None) * (y1 - y0)
+    a, b = np.maximum(x0, 1 - y1), np.minimum(x1, 1 - y0)
+    slope = np.where(b > a, (1 - y0) * (b - a) - (b * b - a * a) / 2, 0.0)
+    return 2.0 * (full + slope)
 
 
 def assert_expected_close(result, probabilities, outside=0.0):
@@ -212,6 +350,15 @@ def phong_cdf(exponent):
     return cdf
 
 
+def ggx_cdf(alpha):
+    """P(t' <= t) = tan^2 / (alpha^2 + tan^2), tan^2 = t (2 - t) / (1 - t)^2."""
+    def cdf(t):
+        t = np.minimum(t, 1.0)
+        s2, c2 = t * (2.0 - t), (1.0 - t) ** 2
+        return s2 / (alpha * alpha * c2 + s2)
+    return cdf
+
+
 def cone_cdf(half_angle):
     t_c = cone_t(half_angle)
     return lambda t: np.minimum(t, t_c) / t_c
@@ -219,61 +366,134 @@ def cone_cdf(half_angle):
 
 PHONG_N = 1e4
 CONE = 1e-3
+GGX_ALPHA = 0.01
+HALF_LINE = Domain.interval(0.0, math.inf)
 PASS_CASES = {
-    "interval": (interval_sampler, interval_pdf, Domain.interval(), {}, None),
+    # name: (sampler, pdf, domain, options, exact): exact is a callable giving the exact
+    # cell probabilities (and the outer one) on the result's cells, or None
+    "interval": (interval_sampler, interval_pdf, Domain.interval(), {},
+                 lambda r: interval_cells_exact(lambda x: np.clip(x, 0, 1), r)),
     "interval-flat-output": (lambda n, rng: rng.random(n), interval_pdf, Domain.interval(),
                              {"res": 10}, None),
+    "interval-uniform-bins": (interval_sampler, interval_pdf, Domain.interval(),
+                              {"bins": "uniform"},
+                              lambda r: interval_cells_exact(lambda x: np.clip(x, 0, 1), r)),
     "square": (square_sampler, square_pdf, Domain.square(), {}, None),
     "square-float32-even-res": (lambda n, rng: rng.random((n, 2), dtype=np.float32),
                                 square_pdf, Domain.square(), {"res": 20}, None),
-    "disk": (disk_sampler, disk_pdf, Domain.disk(), {}, "disk"),
+    "disk": (disk_sampler, disk_pdf, Domain.disk(), {}, disk_cells_exact),
+    "disk-uniform-bins": (disk_sampler, disk_pdf, Domain.disk(), {"bins": "uniform"},
+                          disk_cells_exact),
     "sphere": (sphere_sampler, sphere_pdf, Domain.sphere(TILTED), {},
-               (sphere_cdf, 2.0)),
+               lambda r: cap_cells_exact(sphere_cdf, r)),
     "cosine": (cosine_sampler((0, 0, 1)), cosine_pdf((0, 0, 1)), Domain.hemisphere(), {},
-               (cosine_cdf, 1.0)),
+               lambda r: cap_cells_exact(cosine_cdf, r)),
     "cosine-minus-z": (cosine_sampler(NEAR_MINUS_Z), cosine_pdf(NEAR_MINUS_Z),
-                       Domain.hemisphere(NEAR_MINUS_Z), {"res": (15, 21)}, (cosine_cdf, 1.0)),
+                       Domain.hemisphere(NEAR_MINUS_Z), {"res": (15, 21)},
+                       lambda r: cap_cells_exact(cosine_cdf, r)),
+    # a cosine lobe on the whole sphere: the lower half is a row of its own expecting 0
+    "cosine-on-sphere": (cosine_sampler((0, 0, 1)), cosine_pdf((0, 0, 1)), Domain.sphere(),
+                         {}, lambda r: cap_cells_exact(cosine_cdf, r)),
     "phong-1e4": (phong_sampler(PHONG_N, TILTED), phong_pdf(PHONG_N, TILTED),
                   Domain.cap(TILTED, phong_t_max(PHONG_N)), {},
-                  (phong_cdf(PHONG_N), phong_t_max(PHONG_N))),
-    # a lobe far narrower than the cells: all its mass in the row about the axis
-    "phong-1e6-coarse": (phong_sampler(1e6, TILTED), phong_pdf(1e6, TILTED),
-                         Domain.hemisphere(TILTED), {"res": 11}, (phong_cdf(1e6), 1.0)),
+                  lambda r: cap_cells_exact(phong_cdf(PHONG_N), r)),
+    "phong-1e4-uniform-bins": (phong_sampler(PHONG_N, TILTED), phong_pdf(PHONG_N, TILTED),
+                               Domain.cap(TILTED, phong_t_max(PHONG_N)),
+                               {"bins": "uniform", "warns": True},
+                               lambda r: cap_cells_exact(phong_cdf(PHONG_N), r)),
+    # a lobe far narrower than equal-area cells: the adaptive rows resolve it ...
+    "phong-1e6-hemisphere": (phong_sampler(1e6, TILTED), phong_pdf(1e6, TILTED),
+                             Domain.hemisphere(TILTED), {},
+                             lambda r: cap_cells_exact(phong_cdf(1e6), r)),
+    # ... uniform bins put all its mass in the row about the axis (and say so)
+    "phong-1e6-coarse-uniform-bins": (phong_sampler(1e6, TILTED), phong_pdf(1e6, TILTED),
+                                      Domain.hemisphere(TILTED),
+                                      {"res": 11, "bins": "uniform", "warns": True},
+                                      lambda r: cap_cells_exact(phong_cdf(1e6), r)),
+    "ggx-0.01-hemisphere": (ggx_sampler(GGX_ALPHA), ggx_pdf(GGX_ALPHA), Domain.hemisphere(),
+                            {}, lambda r: cap_cells_exact(ggx_cdf(GGX_ALPHA), r)),
+    # a narrow lobe 45 degrees off the cap's axis: concentrated in azimuth as well
+    "phong-1e4-off-axis": (phong_sampler(PHONG_N, (1.0, 0.0, 1.0)),
+                           phong_pdf(PHONG_N, (1.0, 0.0, 1.0)), Domain.hemisphere(), {},
+                           None),
     # the cap stops just short of the cone's edge: 1e-3 of the mass lies beyond it
     "cone-edge-beyond-cap": (cone_sampler(CONE, TILTED), cone_pdf(CONE, TILTED),
                              Domain.cap(TILTED, (1.0 - 1e-3) * cone_t(CONE)), {},
-                             (cone_cdf(CONE), (1.0 - 1e-3) * cone_t(CONE))),
+                             lambda r: cap_cells_exact(cone_cdf(CONE), r)),
     # the cone's edge cuts through the last rows of cells
     "cone-edge-in-cells": (cone_sampler(CONE, NEAR_MINUS_Z), cone_pdf(CONE, NEAR_MINUS_Z),
                            Domain.cap(NEAR_MINUS_Z, 1.05 * cone_t(CONE)), {},
-                           (cone_cdf(CONE), 1.05 * cone_t(CONE))),
+                           lambda r: cap_cells_exact(cone_cdf(CONE), r)),
+    "cone-on-hemisphere": (cone_sampler(0.1, (0, 0, 1)), cone_pdf(0.1, (0, 0, 1)),
+                           Domain.hemisphere(), {}, lambda r: cap_cells_exact(cone_cdf(0.1), r)),
+    "normal-on-line": (normal_sampler(0.0, 1.0), normal_pdf(0.0, 1.0), Domain.line(), {},
+                       lambda r: interval_cells_exact(normal_cdf(0.0, 1.0), r)),
+    "normal-far-and-narrow": (normal_sampler(1e6, 1e-3), normal_pdf(1e6, 1e-3), Domain.line(),
+                              {}, lambda r: interval_cells_exact(normal_cdf(1e6, 1e-3), r)),
+    "exponential-half-line": (lambda n, rng: rng.exponential(2.0, n), exponential_pdf(2.0),
+                              HALF_LINE, {}, lambda r: interval_cells_exact(exponential_cdf(2.0), r)),
+    # on the line the exponential's support [0, inf) leaves a bin (-inf, 0] expecting 0
+    "exponential-on-line": (lambda n, rng: rng.exponential(2.0, n), exponential_pdf(2.0),
+                            Domain.line(), {}, lambda r: interval_cells_exact(exponential_cdf(2.0), r)),
+    "cauchy-on-line": (lambda n, rng: rng.standard_cauchy(n),
+                       lambda x: 1.0 / (np.pi * (1.0 + x[:, 0] ** 2)), Domain.line(), {},
+                       lambda r: interval_cells_exact(lambda x: 0.5 + np.arctan(x) / np.pi, r)),
+    "box": (*box_uniform((-1.0, 2.0), (3.0, 5.0)), Domain.box((-1.0, 2.0), (3.0, 5.0)), {},
+            lambda r: box_cells_exact(lambda x: np.clip((x + 1) / 4, 0, 1),
+                                      lambda y: np.clip((y - 2) / 3, 0, 1), r)),
+    "normal-on-plane": (*bivariate_normal((1.0, -2.0), 1.0, 0.5, 0.0), Domain.plane(), {},
+                        lambda r: box_cells_exact(normal_cdf(1.0, 1.0), normal_cdf(-2.0, 0.5), r)),
+    "correlated-normal-on-plane": (*bivariate_normal((1.0, -2.0), 1.0, 2.0, 0.9),
+                                   Domain.plane(), {"res": 31}, None),
+    "exponential-normal-half-plane": (
+        lambda n, rng: np.stack([rng.exponential(1.0, n), rng.normal(0.0, 1.0, n)], axis=1),
+        lambda x: exponential_pdf(1.0)(x) * normal_pdf(0.0, 1.0)(x[:, 1:]),
+        Domain.box((0.0, -math.inf), (math.inf, math.inf)), {"res": 31},
+        lambda r: box_cells_exact(exponential_cdf(1.0), normal_cdf(0.0, 1.0), r)),
+    "triangle": (triangle_sampler, triangle_pdf, Domain.triangle(), {}, triangle_cells_exact),
+    "triangle-uniform-bins": (triangle_sampler, triangle_pdf, Domain.triangle(),
+                              {"bins": "uniform"}, triangle_cells_exact),
+    "triangle-dirichlet": (lambda n, rng: rng.dirichlet([2.0, 1.0, 1.0], n)[:, :2],
+                           dirichlet_pdf, Domain.triangle(), {"res": 31}, None),
+    "triangle-in-3d": (triangle3_sampler, triangle3_pdf, Domain.triangle(VERTICES), {},
+                       triangle_cells_exact),
+    "narrow-normal-on-disk": (*gaussian_disk((0.3, 0.2), 0.01), Domain.disk(), {"res": 31},
+                              None),
 }
-# the chi-square tests that must pass: PASS_CASES, test_result_fields_and_text and
-# test_pooling_small_cells
-LEVEL = validate.sidak(FAMILY_ALPHA, len(PASS_CASES) + 2)
+# the chi-square tests that must pass: PASS_CASES, test_result_fields_and_text,
+# test_pooling_small_cells, test_p_values_of_correct_samplers_are_uniform and
+# test_seed_conventions (one each)
+LEVEL = validate.sidak(FAMILY_ALPHA, len(PASS_CASES) + 4)
 
 
 @pytest.mark.parametrize("name", list(PASS_CASES))
 def test_correct_sampler_passes(name):
     sampler, pdf, domain, options, exact = PASS_CASES[name]
-    result = validate.chi2_test(sampler, pdf, domain, alpha=LEVEL, **options)
+    options = dict(options)
+    warns = options.pop("warns", False)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", UserWarning)
+        result = validate.chi2_test(sampler, pdf, domain, alpha=LEVEL, rng=7, **options)
+    caught = [w for w in caught if issubclass(w.category, UserWarning)]
+    assert bool(caught) == warns, [str(w.message) for w in caught]
     assert np.isfinite(result.statistic) and np.isfinite(result.pvalue)
     assert result.passed, str(result)
     assert result.pvalue >= LEVEL
     assert "not finite" not in result.message and "outside" not in result.message
     assert result.observed.sum() + result.observed_outside == result.n_samples == 1_000_000
+    assert result.seed == 7 and result.bins == options.get("bins", "adaptive")
     # not renormalised, yet the total expected count is n to the summed quadrature tolerance
     total = result.expected.sum() + result.expected_outside
     n_cells = result.expected.size + (result.domain.kind == "cap" and result.domain.t_max < 2)
     assert abs(total - result.n_samples) <= 1e-3 * n_cells + 1e-7 * result.n_samples
-    if exact == "disk":
-        assert_expected_close(result, disk_cells_exact(result.observed.shape[0]))
-        assert (result.expected[0, 0] == 0.0) and (result.expected[-1, -1] == 0.0)
-    elif exact is not None:
-        cdf, t_max = exact
-        res = options.get("res", (31, 31))
-        cells, outside = cap_rows_exact(cdf, t_max, (res, res) if np.ndim(res) == 0 else res)
-        assert_expected_close(result, cells, outside)
+    if result.bins == "adaptive":  # no cell holds more than 2 equal shares of the mass
+        assert result.expected.max() <= 2.0 * total / result.expected.size, str(result)
+    if exact is not None:
+        probabilities = exact(result)
+        if isinstance(probabilities, tuple):
+            assert_expected_close(result, *probabilities)
+        else:
+            assert_expected_close(result, probabilities)
 
 
 def test_result_is_deterministic_and_depends_on_seed():
@@ -291,7 +511,7 @@ def test_result_is_deterministic_and_depends_on_seed():
 def test_result_fields_and_text():
     result = validate.chi2_test(phong_sampler(PHONG_N, TILTED), phong_pdf(PHONG_N, TILTED),
                                 Domain.cap(TILTED, phong_t_max(PHONG_N)), n_samples=200_000,
-                                res=(9, 11), alpha=LEVEL)
+                                res=(9, 11), alpha=LEVEL, rng=0)
     assert result.observed.shape == result.expected.shape == (11, 9)
     assert result.observed.dtype == np.int64 and result.expected.dtype == np.float64
     assert result.expected.min() > 5.0 and "pooled" not in result.message
@@ -307,9 +527,12 @@ def test_result_fields_and_text():
 
 
 def test_pooling_small_cells():
-    # a broad binning of a Phong lobe: most cells expect almost nothing and get pooled
-    result = validate.chi2_test(phong_sampler(300.0, (0, 0, 1)), phong_pdf(300.0, (0, 0, 1)),
-                                Domain.hemisphere(), n_samples=20_000, res=15, alpha=LEVEL)
+    # a broad uniform binning of a Phong lobe: most cells expect almost nothing and get
+    # pooled (and the row about the axis holds nearly all the mass, which is warned about)
+    with pytest.warns(UserWarning, match=r"row of cells t in \[0, 0.06667\] holds 100 %"):
+        result = validate.chi2_test(phong_sampler(300.0, (0, 0, 1)), phong_pdf(300.0, (0, 0, 1)),
+                                    Domain.hemisphere(), n_samples=20_000, res=15,
+                                    bins="uniform", alpha=LEVEL, rng=0)
     assert "pooled" in result.message
     assert result.dof < result.observed.size - 1
     assert result.passed, str(result)
@@ -319,13 +542,13 @@ def test_pearson_pooling_keeps_every_sample():
     # private helper: 0.5 + 1 + 2 expect 3.5 < 5, so they join the smallest regular cell
     observed = np.array([20, 1, 10, 0, 2])
     expected = np.array([20.0, 0.5, 10.0, 1.0, 2.0])
-    statistic, n_bins, n_pooled = validate._pearson(observed, expected, 5.0)
+    statistic, n_bins, n_pooled = validate._chi2._pearson(observed, expected, 5.0)
     assert (n_bins, n_pooled) == (2, 3)
     assert statistic == pytest.approx((13 - 13.5) ** 2 / 13.5)
     # 0.5 + 1 + 1.5 + 2 close a pool of 5; the last 3 joins it rather than being dropped
     observed = np.array([3, 9, 0, 1, 2, 30, 1])
     expected = np.array([3.0, 10.0, 0.5, 1.0, 2.0, 20.0, 1.5])
-    statistic, n_bins, n_pooled = validate._pearson(observed, expected, 5.0)
+    statistic, n_bins, n_pooled = validate._chi2._pearson(observed, expected, 5.0)
     assert (n_bins, n_pooled) == (3, 5)
     assert statistic == pytest.approx((7 - 8) ** 2 / 8 + (9 - 10) ** 2 / 10 + 10 ** 2 / 20)
 
@@ -334,7 +557,7 @@ def test_pearson_pooling_keeps_every_sample():
 
 def test_rejects_cosine_samples_against_uniform_pdf():
     result = validate.chi2_test(cosine_sampler((0, 0, 1)), uniform_hemisphere_pdf((0, 0, 1)),
-                                Domain.hemisphere(), n_samples=100_000, alpha=LEVEL)
+                                Domain.hemisphere(), n_samples=100_000, alpha=LEVEL, rng=0)
     assert not result.passed
     assert result.pvalue < LEVEL and np.isfinite(result.statistic)
     assert "p-value" in result.message
@@ -344,13 +567,13 @@ def test_rejects_phong_with_wrong_exponent():
     wrong = phong_pdf(1.05 * PHONG_N, TILTED)
     result = validate.chi2_test(phong_sampler(PHONG_N, TILTED), wrong,
                                 Domain.cap(TILTED, phong_t_max(PHONG_N)), n_samples=200_000,
-                                alpha=LEVEL)
+                                alpha=LEVEL, rng=0)
     assert not result.passed and result.pvalue < LEVEL
 
 
 def test_rejects_wrong_normalisation():
     result = validate.chi2_test(interval_sampler, lambda x: 1.01 * interval_pdf(x),
-                                Domain.interval(), res=11, alpha=LEVEL)
+                                Domain.interval(), res=11, alpha=LEVEL, rng=0)
     assert abs(result.expected.sum() - 1.01e6) < 1e-3  # not renormalised
     assert not result.passed and result.pvalue < LEVEL
 
@@ -361,13 +584,13 @@ def test_rejects_uniform_radius_disk():
         return np.stack([u[:, 0] * np.cos(2 * np.pi * u[:, 1]),
                          u[:, 0] * np.sin(2 * np.pi * u[:, 1])], axis=1)
     result = validate.chi2_test(sampler, disk_pdf, Domain.disk(), n_samples=100_000,
-                                alpha=LEVEL)
+                                alpha=LEVEL, rng=0)
     assert not result.passed and result.pvalue < LEVEL
 
 
 def test_disk_samples_beyond_rim_are_hard_failure():
     result = validate.chi2_test(lambda n, rng: disk_sampler(n, rng, scale=1.001), disk_pdf,
-                                Domain.disk(), n_samples=100_000)
+                                Domain.disk(), n_samples=100_000, rng=0)
     assert not result.passed and result.pvalue == 0.0
     assert "outside the domain" in result.message
     count = int(result.message.split(" samples were outside")[0].split()[-1])
@@ -376,7 +599,7 @@ def test_disk_samples_beyond_rim_are_hard_failure():
 
 def test_hemisphere_samples_below_horizon_are_hard_failure():
     result = validate.chi2_test(sphere_sampler, cosine_pdf((0, 0, 1)), Domain.hemisphere(),
-                                n_samples=10_000)
+                                n_samples=10_000, rng=0)
     assert not result.passed and result.pvalue == 0.0
     assert result.expected_outside == 0.0 and result.observed_outside > 4000
     assert "zero expected count" in result.message
@@ -388,7 +611,7 @@ def test_non_finite_samples_are_hard_failure():
         points[:3, 1] = np.nan
         points[3, 0] = np.inf
         return points
-    result = validate.chi2_test(sampler, square_pdf, Domain.square(), n_samples=10_000, res=5)
+    result = validate.chi2_test(sampler, square_pdf, Domain.square(), n_samples=10_000, res=5, rng=0)
     assert not result.passed and result.pvalue == 0.0
     assert "4 samples were not finite" in result.message
     assert result.observed.sum() == 10_000 - 4
@@ -396,22 +619,22 @@ def test_non_finite_samples_are_hard_failure():
 
 def test_non_unit_directions_are_hard_failure():
     result = validate.chi2_test(lambda n, rng: 1.01 * sphere_sampler(n, rng), sphere_pdf,
-                                Domain.sphere(), n_samples=1000, res=3)
+                                Domain.sphere(), n_samples=1000, res=3, rng=0)
     assert not result.passed and "1000 samples were outside" in result.message
 
 
 def test_square_samples_outside_are_hard_failure():
     result = validate.chi2_test(lambda n, rng: square_sampler(n, rng) * 1.1, square_pdf,
-                                Domain.square(), n_samples=10_000, res=5)
+                                Domain.square(), n_samples=10_000, res=5, rng=0)
     assert not result.passed and "outside the domain" in result.message
 
 
 def test_refinement_limit_is_reported(monkeypatch):
     # a density with a circular jump across planar cells cannot converge on a tiny budget
-    monkeypatch.setattr(validate, "_MAX_EVALS", 10_000)
+    monkeypatch.setattr(validate._cubature, "_MAX_EVALS", 10_000)
     inner = lambda x: np.where((x * x).sum(axis=1) <= 0.25, 4.0 / np.pi, 0.0)
     result = validate.chi2_test(lambda n, rng: disk_sampler(n, rng, scale=0.5), inner,
-                                Domain.disk(), n_samples=10_000, res=11)
+                                Domain.disk(), n_samples=10_000, res=11, rng=0)
     assert "quadrature tolerance" in result.message
 
 
@@ -427,30 +650,30 @@ def test_invalid_arguments_raise():
             validate.chi2_test(*args, n_samples=100, res=res)
     with pytest.raises(ValueError, match="res"):
         validate.chi2_test(sphere_sampler, sphere_pdf, Domain.sphere(), n_samples=100,
-                           res=(3, 4, 5))
+                           res=(3, 4, 5), rng=0)
     with pytest.raises(ValueError, match="n_samples"):
         validate.chi2_test(*args, n_samples=0)
     with pytest.raises(ValueError, match="min_expected"):
         validate.chi2_test(*args, n_samples=100, min_expected=0.0)
     with pytest.raises(ValueError, match="domain"):
-        validate.chi2_test(square_sampler, square_pdf, "square", n_samples=100)
+        validate.chi2_test(square_sampler, square_pdf, "square", n_samples=100, rng=0)
 
 
 def test_sampler_of_wrong_shape_names_the_shape():
     with pytest.raises(ValueError, match=r"shape \(100, 3\).*\(100, 2\)"):
         validate.chi2_test(lambda n, rng: rng.random((n, 3)), square_pdf, Domain.square(),
-                           n_samples=100)
+                           n_samples=100, rng=0)
     with pytest.raises(ValueError, match=r"shape \(100, 2\).*\(100, 3\)"):
-        validate.chi2_test(square_sampler, sphere_pdf, Domain.sphere(), n_samples=100)
+        validate.chi2_test(square_sampler, sphere_pdf, Domain.sphere(), n_samples=100, rng=0)
 
 
 def test_bad_pdf_output_raises():
     with pytest.raises(ValueError, match=r"pdf returned an array of shape"):
         validate.chi2_test(square_sampler, lambda x: np.ones((len(x), 1)), Domain.square(),
-                           n_samples=100, res=3)
+                           n_samples=100, res=3, rng=0)
     with pytest.raises(ValueError, match="negative or non-finite"):
         validate.chi2_test(square_sampler, lambda x: square_pdf(x) - 2.0, Domain.square(),
-                           n_samples=100, res=3)
+                           n_samples=100, res=3, rng=0)
     with pytest.raises(ValueError, match="negative or non-finite"):
         validate.pdf_integral(lambda x: np.full(len(x), np.nan), Domain.disk())
 
@@ -563,7 +786,7 @@ def test_pdf_integral_resolves_jumps_with_breaks():
 
 
 def test_pdf_integral_warns_at_refinement_limit(monkeypatch):
-    monkeypatch.setattr(validate, "_MAX_DEPTH", 3)
+    monkeypatch.setattr(validate._cubature, "_MAX_DEPTH", 3)
     step = lambda x: np.where(x[:, 0] < 1.0 / 3.0, 0.0, 1.5)
     with pytest.warns(RuntimeWarning, match="refinement limit"):
         value, error = validate.pdf_integral(step, Domain.interval())
@@ -618,7 +841,7 @@ def test_plot_chi2_writes_png(tmp_path):
     for sampler, pdf, domain in ((sphere_sampler, cosine_pdf((0, 0, 1)), Domain.hemisphere()),
                                  (interval_sampler, interval_pdf, Domain.interval()),
                                  (disk_sampler, disk_pdf, Domain.disk())):
-        result = validate.chi2_test(sampler, pdf, domain, n_samples=20_000, res=9)
+        result = validate.chi2_test(sampler, pdf, domain, n_samples=20_000, res=9, rng=0)
         path = tmp_path / f"{domain.kind}.png"
         validate.plot_chi2(result, path)
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -629,6 +852,6 @@ def test_plot_chi2_without_matplotlib_says_so(tmp_path, monkeypatch):
     for name in ("matplotlib", "matplotlib.pyplot", "matplotlib.colors"):
         monkeypatch.setitem(sys.modules, name, None)
     result = validate.chi2_test(square_sampler, square_pdf, Domain.square(), n_samples=100,
-                                res=3)
+                                res=3, rng=0)
     with pytest.raises(ImportError, match="matplotlib"):
         validate.plot_chi2(result, tmp_path / "x.png")
