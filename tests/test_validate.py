@@ -460,10 +460,11 @@ PASS_CASES = {
     "narrow-normal-on-disk": (*gaussian_disk((0.3, 0.2), 0.01), Domain.disk(), {"res": 31},
                               None),
 }
-# the chi-square tests that must pass: PASS_CASES, test_result_fields_and_text,
-# test_pooling_small_cells, test_p_values_of_correct_samplers_are_uniform and
-# test_seed_conventions (one each)
-LEVEL = validate.sidak(FAMILY_ALPHA, len(PASS_CASES) + 4)
+# the chi-square tests that must pass: PASS_CASES, and one each in
+# test_result_fields_and_text, test_pooling_small_cells, test_seed_conventions (the
+# fresh-entropy run), test_p_values_of_correct_samplers_are_uniform (its KS test) and
+# test_rejects_ggx_of_3_percent_larger_roughness (uniform bins that cannot see the error)
+LEVEL = validate.sidak(FAMILY_ALPHA, len(PASS_CASES) + 5)
 
 
 @pytest.mark.parametrize("name", list(PASS_CASES))
@@ -520,10 +521,28 @@ def test_result_fields_and_text():
     assert result.observed_outside > 0 and abs(result.expected_outside - 200.0) < 1e-3
     text = str(result)
     assert text.startswith("chi-square test passed") and "beyond t_max" in text
+    assert "99 adaptive cells on Domain.cap(axis=" in text and text.endswith("rng=0")
+    rows, cols = result.edges
+    assert rows.shape == (12,) and cols.shape == (11, 10)
+    assert rows[0] == 0.0 and rows[-1] == result.domain.t_max and (np.diff(rows) > 0).all()
+    assert (cols[:, 0] == 0.0).all() and (cols[:, -1] == 2 * np.pi).all()
     with pytest.raises(AttributeError):
         result.passed = False
     with pytest.raises(ValueError):
         result.observed[0, 0] = 1
+    with pytest.raises(ValueError):
+        rows[0] = 1.0
+
+
+def test_text_drops_the_empty_beyond_t_max_line():
+    inside = validate.chi2_test(cosine_sampler((0, 0, 1)), cosine_pdf((0, 0, 1)),
+                                Domain.hemisphere(), n_samples=20_000, res=7, rng=0)
+    assert inside.observed_outside == 0 and inside.expected_outside == 0.0
+    assert "beyond t_max" not in str(inside)
+    assert "on Domain.hemisphere(axis=(0.0, 0.0, 1.0))" in str(inside)
+    below = validate.chi2_test(sphere_sampler, cosine_pdf((0, 0, 1)), Domain.hemisphere(),
+                               n_samples=2000, res=5, rng=0)
+    assert "beyond t_max: observed" in str(below) and below.expected_outside == 0.0
 
 
 def test_pooling_small_cells():
@@ -588,6 +607,100 @@ def test_rejects_uniform_radius_disk():
     assert not result.passed and result.pvalue < LEVEL
 
 
+def test_rejects_ggx_of_3_percent_larger_roughness():
+    """The motivating case: GGX samples of roughness 0.01 against the pdf of 0.0103 on the
+    hemisphere. Equal-area cells put 99.9 % of the samples in their first row and pass it
+    (with a warning); the adaptive default rejects it."""
+    sampler, wrong = ggx_sampler(GGX_ALPHA), ggx_pdf(1.03 * GGX_ALPHA)
+    result = validate.chi2_test(sampler, wrong, Domain.hemisphere(), alpha=LEVEL, rng=1)
+    assert not result.passed and result.pvalue < 1e-20, str(result)
+    with pytest.warns(UserWarning, match=r"t in \[0, 0.03226\] holds 99.\d % .*bins='adaptive'"):
+        blind = validate.chi2_test(sampler, wrong, Domain.hemisphere(), bins="uniform",
+                                   alpha=LEVEL, rng=1)
+    assert blind.pvalue > LEVEL  # the failure of equal bins this package no longer has
+
+
+def test_rejects_narrow_phong_of_5_percent_larger_exponent_on_the_hemisphere():
+    result = validate.chi2_test(phong_sampler(1e6, TILTED), phong_pdf(1.05e6, TILTED),
+                                Domain.hemisphere(TILTED), alpha=LEVEL, rng=2)
+    assert not result.passed and result.pvalue < LEVEL, str(result)
+
+
+def test_rejects_off_axis_phong_of_5_percent_larger_exponent():
+    axis = (1.0, 0.0, 1.0)
+    result = validate.chi2_test(phong_sampler(PHONG_N, axis), phong_pdf(1.05 * PHONG_N, axis),
+                                Domain.hemisphere(), alpha=LEVEL, rng=3)
+    assert not result.passed and result.pvalue < LEVEL, str(result)
+    rows, cols = result.edges  # the columns follow the lobe's azimuth, row by row
+    assert not (cols == cols[0]).all()
+
+
+def test_rejects_normal_of_2_percent_larger_sigma_on_the_line():
+    result = validate.chi2_test(normal_sampler(0.0, 1.02), normal_pdf(0.0, 1.0), Domain.line(),
+                                alpha=LEVEL, rng=4)
+    assert not result.passed and result.pvalue < LEVEL, str(result)
+    edges = result.edges[0]
+    assert edges[0] == -np.inf and edges[-1] == np.inf and np.isfinite(edges[1:-1]).all()
+
+
+def test_rejects_wrong_densities_on_triangles_and_the_plane():
+    dirichlet = lambda n, rng: rng.dirichlet([2.0, 1.0, 1.0], n)[:, :2]  # noqa: E731
+    for sampler, pdf in ((dirichlet, triangle_pdf), (triangle_sampler, dirichlet_pdf)):
+        result = validate.chi2_test(sampler, pdf, Domain.triangle(), n_samples=100_000,
+                                    res=15, alpha=LEVEL, rng=5)
+        assert not result.passed and result.pvalue < LEVEL, str(result)
+    sampler, _ = bivariate_normal((1.0, -2.0), 1.0, 2.0, 0.9)
+    _, wrong = bivariate_normal((1.0, -2.0), 1.0, 2.0, 0.88)
+    result = validate.chi2_test(sampler, wrong, Domain.plane(), res=31, alpha=LEVEL, rng=6)
+    assert not result.passed and result.pvalue < LEVEL, str(result)
+
+
+def test_samples_where_the_pdf_is_zero_are_a_hard_failure_with_adaptive_bins():
+    # the pdf's support ends inside the domain: that end is a bin of its own, expecting 0
+    shifted = lambda n, rng: rng.exponential(2.0, n) - 0.01  # noqa: E731
+    result = validate.chi2_test(shifted, exponential_pdf(2.0), Domain.line(),
+                                n_samples=100_000, rng=0)
+    assert not result.passed and "zero expected count" in result.message
+    edges = result.edges[0]
+    assert edges[0] == -np.inf and abs(edges[1]) < 1e-3 and result.expected[0, 0] == 0.0
+    result = validate.chi2_test(sphere_sampler, cosine_pdf((0, 0, 1)), Domain.sphere(),
+                                n_samples=100_000, rng=0)
+    assert not result.passed and "zero expected count" in result.message
+    rows = result.edges[0]
+    assert abs(rows[-2] - 1.0) < 1e-3 and (result.expected[-1] == 0.0).all()
+
+
+def test_uniform_bins_are_equal():
+    result = validate.chi2_test(cosine_sampler((0, 0, 1)), cosine_pdf((0, 0, 1)),
+                                Domain.hemisphere(), n_samples=10_000, res=(5, 7),
+                                bins="uniform", rng=0)
+    rows, cols = result.edges
+    assert np.array_equal(rows, np.linspace(0.0, 1.0, 8))
+    assert np.array_equal(cols, np.repeat(np.linspace(0.0, 2 * np.pi, 6)[None], 7, axis=0))
+    result = validate.chi2_test(disk_sampler, disk_pdf, Domain.disk(), n_samples=10_000,
+                                res=7, bins="uniform", rng=0)
+    assert np.array_equal(result.edges[0], np.linspace(-1.0, 1.0, 8))
+    assert result.expected[0, 0] == 0.0  # the corner cells lie outside the disk
+    result = validate.chi2_test(normal_sampler(0.0, 1.0), normal_pdf(0.0, 1.0), Domain.line(),
+                                n_samples=10_000, res=4, bins="uniform", rng=0)
+    np.testing.assert_allclose(result.edges[0], [-np.inf, -1.0, 0.0, 1.0, np.inf], atol=1e-15)
+    with pytest.raises(ValueError, match="bins"):
+        validate.chi2_test(square_sampler, square_pdf, Domain.square(), n_samples=100,
+                           bins="equal", rng=0)
+
+
+def test_adaptive_bins_keep_equal_bins_for_even_densities():
+    result = validate.chi2_test(sphere_sampler, sphere_pdf, Domain.sphere(), n_samples=10_000,
+                                res=(5, 7), rng=0)
+    rows, cols = result.edges
+    assert np.array_equal(rows, np.linspace(0.0, 2.0, 8))
+    assert np.array_equal(cols, np.repeat(np.linspace(0.0, 2 * np.pi, 6)[None], 7, axis=0))
+    result = validate.chi2_test(square_sampler, square_pdf, Domain.square(), n_samples=10_000,
+                                res=(4, 3), rng=0)
+    assert np.array_equal(result.edges[0], np.linspace(0.0, 1.0, 4))
+    assert result.observed.shape == (3, 4)
+
+
 def test_disk_samples_beyond_rim_are_hard_failure():
     result = validate.chi2_test(lambda n, rng: disk_sampler(n, rng, scale=1.001), disk_pdf,
                                 Domain.disk(), n_samples=100_000, rng=0)
@@ -636,6 +749,58 @@ def test_refinement_limit_is_reported(monkeypatch):
     result = validate.chi2_test(lambda n, rng: disk_sampler(n, rng, scale=0.5), inner,
                                 Domain.disk(), n_samples=10_000, res=11, rng=0)
     assert "quadrature tolerance" in result.message
+
+
+# --------------------------------------------------------------------------- random numbers
+
+def test_seed_conventions():
+    run = lambda **kw: validate.chi2_test(square_sampler, square_pdf, Domain.square(),  # noqa: E731
+                                          n_samples=20_000, res=7, alpha=LEVEL, **kw)
+    fresh = run()  # rng=None: fresh entropy, recorded
+    assert isinstance(fresh.seed, int) and fresh.seed > 2**32 and fresh.passed, str(fresh)
+    assert f"rng={fresh.seed}" in str(fresh)
+    replay = run(rng=fresh.seed)
+    assert np.array_equal(replay.observed, fresh.observed) and replay.seed == fresh.seed
+    assert not np.array_equal(run().observed, fresh.observed)
+    # an int seed, and the alias of earlier versions, give the same draw
+    assert run(rng=123).seed == 123
+    assert np.array_equal(run(rng=123).observed, run(seed=123).observed)
+    # a Generator is handed to the sampler as is; its state before the draw is recorded
+    generator = np.random.default_rng(9)
+    first = run(rng=generator)
+    assert isinstance(first.seed, dict) and "state" in first.seed
+    restored = np.random.default_rng()
+    restored.bit_generator.state = first.seed
+    assert np.array_equal(run(rng=restored).observed, first.observed)
+    assert not np.array_equal(run(rng=generator).observed, first.observed)  # it moved on
+    child = np.random.SeedSequence(5).spawn(1)[0]
+    assert run(rng=child).seed is child
+    with pytest.raises(TypeError, match="rng"):
+        run(rng=1, seed=1)
+    for bad in ("x", True, -1, 1.5):
+        with pytest.raises(ValueError, match="rng"):
+            run(rng=bad)
+
+
+# --------------------------------------------------------------------------- pdf errors
+
+def test_negative_pdf_beyond_the_domain_is_explained():
+    # -7e-21 just below the horizon: the cubature probes there to catch leaked mass
+    def pdf(w):
+        return np.where(w[:, 2] >= 0.0, np.maximum(w[:, 2], 0.0) / np.pi, -7e-21)
+    with pytest.raises(ValueError) as info:
+        validate.chi2_test(cosine_sampler((0, 0, 1)), pdf, Domain.hemisphere(),
+                           n_samples=10_000, res=5, rng=0)
+    text = str(info.value)
+    count = int(text.split("pdf returned ")[1].split()[0])
+    assert f"({count} of them at points outside Domain.hemisphere(axis=(0.0, 0.0, 1.0))" in text
+    assert "must be finite and >= 0 everywhere, and 0 outside its support" in text
+    assert "-7e-21" in text
+    with pytest.raises(ValueError, match=r"\(\d+ of them at points outside Domain.hemisphere"):
+        validate.pdf_integral(pdf, Domain.hemisphere())
+    with pytest.raises(ValueError, match=r"values \(0 of them at points outside"):
+        validate.chi2_test(square_sampler, lambda x: square_pdf(x) - 2.0, Domain.square(),
+                           n_samples=100, res=3, rng=0)
 
 
 # --------------------------------------------------------------------------- arguments
@@ -717,6 +882,67 @@ def test_domains():
         Domain("disk", axis=(0, 0, 1))
 
 
+def test_new_domains():
+    line, half, unit = Domain.line(), Domain.interval(0.0, math.inf), Domain.interval()
+    assert (line.kind, line.dim, line.measure) == ("interval", 1, "length")
+    assert line.lo == (-math.inf,) and line.hi == (math.inf,) and unit.lo == (0.0,)
+    assert line == Domain.interval(-np.inf, np.inf) and line != half
+    assert [repr(d) for d in (unit, line, half, Domain.interval(-2, 3))] == [
+        "Domain.interval()", "Domain.line()", "Domain.interval(a=0.0, b=inf)",
+        "Domain.interval(a=-2.0, b=3.0)"]
+    square, plane = Domain.square(), Domain.plane()
+    assert Domain.box((0, 0), (1, 1)) == square and repr(Domain.box((0, 0), (1, 1))) == "Domain.square()"
+    assert (square.kind, plane.kind) == ("square", "box") and square.lo == (0.0, 0.0)
+    assert repr(plane) == "Domain.plane()" and (plane.dim, plane.measure) == (2, "area")
+    box = Domain.box((-1, 2), (3, np.inf))
+    assert box.lo == (-1.0, 2.0) and box.hi == (3.0, math.inf)
+    assert repr(box) == "Domain.box(lo=(-1.0, 2.0), hi=(3.0, inf))"
+    reference, spatial = Domain.triangle(), Domain.triangle(VERTICES)
+    assert (reference.kind, reference.dim, reference.measure) == ("triangle", 2, "area")
+    assert spatial.dim == 3 and spatial.vertices.dtype == np.float64
+    assert np.array_equal(spatial.vertices, VERTICES) and spatial != reference
+    with pytest.raises(ValueError):
+        spatial.vertices[0, 0] = 2.0
+    assert repr(spatial) == ("Domain.triangle(vertices=((1.0, 0.0, 0.0), (0.0, 2.0, 0.0), "
+                             "(0.0, 0.0, 3.0)))")
+    assert hash(Domain.triangle(VERTICES)) == hash(spatial)
+    assert repr(Domain.hemisphere(TILTED)).startswith("Domain.hemisphere(axis=(0.267")
+    assert repr(Domain.sphere()) == "Domain.sphere(axis=(0.0, 0.0, 1.0))"
+    for bad in ((1.0, 0.0), (0.0, 0.0), (math.nan, 1.0), (math.inf, math.inf),
+                (-math.inf, -math.inf), ("a", 1.0)):
+        with pytest.raises(ValueError):
+            Domain.interval(*bad)
+    for lo, hi in (((0, 0), (1, 0)), ((0,), (1,)), ((0, 0, 0), (1, 1, 1)), ((0, 1), (1, 1))):
+        with pytest.raises(ValueError):
+            Domain.box(lo, hi)
+    with pytest.raises(ValueError, match="unit square"):
+        Domain("square", lo=(0, 0), hi=(2, 2))
+    for bad in (np.zeros((3, 3)), np.ones((2, 3)), [[0, 0, 0], [1, 0, 0], [2, 0, 0]],
+                [[0, 0, 0], [1, 0, 0], [0, np.nan, 0]]):
+        with pytest.raises(ValueError):
+            Domain.triangle(bad)
+    with pytest.raises(ValueError):
+        Domain("disk", lo=(0,), hi=(1,))
+
+
+def test_points_of_a_triangle_in_3d():
+    normal = np.cross(VERTICES[0] - VERTICES[2], VERTICES[1] - VERTICES[2])
+    normal /= np.linalg.norm(normal)
+    longest = max(np.linalg.norm(VERTICES[i] - VERTICES[j]) for i, j in ((0, 1), (1, 2), (0, 2)))
+    for offset, outside in ((0.5e-6, False), (2e-6, True)):
+        shifted = lambda n, rng: triangle3_sampler(n, rng) + offset * longest * normal  # noqa: E731
+        result = validate.chi2_test(shifted, triangle3_pdf, Domain.triangle(VERTICES),
+                                    n_samples=2000, res=5, rng=0)
+        assert ("2000 samples were outside" in result.message) == outside, str(result)
+    # barycentric coordinates off the reference triangle by more than 1e-6 are outside
+    def off(n, rng):
+        b = triangle_sampler(n, rng)
+        b[:4] = [[-2e-6, 0.5], [0.5, 0.5 + 2e-6], [-0.5e-6, 0.5], [0.5, 0.5 + 0.5e-6]]
+        return b
+    result = validate.chi2_test(off, triangle_pdf, Domain.triangle(), n_samples=2000, res=5, rng=0)
+    assert "2 samples were outside" in result.message
+
+
 # --------------------------------------------------------------------------- pdf integrals
 
 INTEGRAL_CASES = {
@@ -733,6 +959,22 @@ INTEGRAL_CASES = {
     "cone-1e-5-break": (cone_pdf(1e-5, TILTED), Domain.sphere(TILTED),
                         {"breaks": [cone_t(1e-5)]}),
     "cone-1e-3-cap": (cone_pdf(1e-3, (0, 0, 1)), Domain.cap((0, 0, 1), cone_t(1e-3)), {}),
+    "ggx-0.01": (ggx_pdf(GGX_ALPHA, TILTED), Domain.hemisphere(TILTED), {}),
+    "interval-2-5": (lambda x: np.where((x[:, 0] >= 2) & (x[:, 0] <= 5), 1 / 3, 0.0),
+                     Domain.interval(2.0, 5.0), {}),
+    "normal-on-line": (normal_pdf(0.0, 1.0), Domain.line(), {}),
+    "normal-far-and-narrow-with-break": (normal_pdf(1e6, 1e-3), Domain.line(),
+                                         {"breaks": [1e6]}),
+    "cauchy-on-line": (lambda x: 1.0 / (np.pi * (1.0 + x[:, 0] ** 2)), Domain.line(), {}),
+    "exponential-half-line": (exponential_pdf(2.0), HALF_LINE, {}),
+    "exponential-on-line": (exponential_pdf(2.0), Domain.line(), {}),
+    "box": (box_uniform((-1.0, 2.0), (3.0, 5.0))[1], Domain.box((-1.0, 2.0), (3.0, 5.0)), {}),
+    "normal-on-plane": (bivariate_normal((1.0, -2.0), 1.0, 2.0, 0.9)[1], Domain.plane(), {}),
+    "half-plane": (lambda x: exponential_pdf(1.0)(x) * normal_pdf(0.0, 1.0)(x[:, 1:]),
+                   Domain.box((0.0, -math.inf), (math.inf, math.inf)), {}),
+    "triangle": (triangle_pdf, Domain.triangle(), {}),
+    "triangle-dirichlet": (dirichlet_pdf, Domain.triangle(), {"breaks": [0.5]}),
+    "triangle-in-3d": (triangle3_pdf, Domain.triangle(VERTICES), {}),
 }
 
 
@@ -785,6 +1027,20 @@ def test_pdf_integral_resolves_jumps_with_breaks():
         validate.pdf_integral(sphere_pdf, Domain.sphere(), t_min=0.5)
 
 
+def test_pdf_integral_breaks_on_new_domains():
+    with pytest.raises(ValueError, match="breaks"):
+        validate.pdf_integral(normal_pdf(0.0, 1.0), Domain.line(), breaks=[math.inf])
+    with pytest.raises(ValueError, match="breaks"):
+        validate.pdf_integral(triangle_pdf, Domain.triangle(), breaks=[1.0])
+    with pytest.raises(ValueError, match="breaks"):
+        validate.pdf_integral(box_uniform((0, 0), (1, 2))[1], Domain.box((0, 0), (1, 2)),
+                              breaks=[3.0])
+    # a break in either coordinate's range splits that coordinate
+    value, _ = validate.pdf_integral(box_uniform((0, 0), (1, 2))[1], Domain.box((0, 0), (1, 2)),
+                                     breaks=[1.5])
+    assert abs(value - 1.0) <= 1e-12
+
+
 def test_pdf_integral_warns_at_refinement_limit(monkeypatch):
     monkeypatch.setattr(validate._cubature, "_MAX_DEPTH", 3)
     step = lambda x: np.where(x[:, 0] < 1.0 / 3.0, 0.0, 1.5)
@@ -834,15 +1090,134 @@ def test_round_trip_periodic_distance_and_non_finite():
         validate.round_trip(lambda v: v, lambda p: p, u, periodic=(2,))
 
 
+# --------------------------------------------------------------------------- Jacobian
+
+def exponential_forward(u):
+    return -np.log1p(-u)  # x = F^-1(u) of the unit exponential, same shape as u
+
+
+def cosine_forward(u):
+    r, phi = np.sqrt(u[:, 0]), 2.0 * np.pi * u[:, 1]
+    return np.stack([r * np.cos(phi), r * np.sin(phi), np.sqrt(1.0 - u[:, 0])], axis=1)
+
+
+def test_jacobian_test_of_1d_maps():
+    u = 0.01 + 0.98 * np.random.default_rng(0).random(500)
+    pdf = lambda x: np.exp(-np.asarray(x, dtype=float).reshape(len(x)))  # noqa: E731
+    for shaped in (u, u[:, None]):  # (n,) in and out, (n, 1) in and out
+        result = validate.jacobian_test(exponential_forward, pdf, shaped)
+        assert result.passed and result.max_error <= 1e-8, str(result)
+        assert result.ratio.shape == (500,) and result.worst_u.shape == (1,)
+        assert str(result).startswith("Jacobian test passed")
+        ratio = validate.jacobian_ratio(exponential_forward, pdf, shaped)
+        assert isinstance(ratio, np.ndarray) and np.allclose(ratio, 1.0, atol=1e-8)
+    wrong = validate.jacobian_test(exponential_forward, lambda x: 1.05 * pdf(x), u, tol=1e-3)
+    assert not wrong.passed and abs(wrong.max_error - 0.05) < 1e-6 and wrong.tol == 1e-3
+    assert str(wrong).startswith("Jacobian test FAILED")
+    assert wrong.worst_u[0] in u
+
+
+def test_jacobian_test_of_maps_to_r3():
+    u = 0.01 + 0.98 * np.random.default_rng(1).random((2000, 2))
+    def triangle_forward(v):
+        s = np.sqrt(v[:, 0])
+        b0, b1 = 1.0 - s, v[:, 1] * s
+        return b0[:, None] * VERTICES[0] + b1[:, None] * VERTICES[1] + (1 - b0 - b1)[:, None] * VERTICES[2]
+    result = validate.jacobian_test(triangle_forward, triangle3_pdf, u)  # area element in R^3
+    assert result.passed and result.max_error < 1e-8, str(result)
+    result = validate.jacobian_test(cosine_forward, cosine_pdf((0, 0, 1)), u)  # directions
+    assert result.passed, str(result)
+    wrong = validate.jacobian_test(cosine_forward, uniform_hemisphere_pdf((0, 0, 1)), u)
+    assert not wrong.passed and wrong.max_error > 0.3
+    assert wrong.worst_u.shape == (2,) and any((wrong.worst_u == row).all() for row in u)
+
+
+def test_jacobian_test_reports_non_finite_ratios_and_checks_arguments():
+    u = np.array([[0.25, 0.5], [0.5, 0.5]])
+    pdf = lambda x: np.where(x[:, 1] > -1.0, np.nan, 1.0)  # noqa: E731
+    result = validate.jacobian_test(polar_forward, pdf, u)
+    assert not result.passed and result.max_error == np.inf
+    assert "2 ratios were not finite" in str(result)
+    with pytest.raises(ValueError, match="shape"):
+        validate.jacobian_test(polar_forward, disk_pdf, np.full((3, 3), 0.5))
+    with pytest.raises(ValueError, match="inside"):
+        validate.jacobian_test(polar_forward, disk_pdf, np.zeros((3, 2)))
+    with pytest.raises(ValueError, match="forward must return"):
+        validate.jacobian_test(lambda v: v[:, :1], disk_pdf, np.full((3, 2), 0.5))
+    with pytest.raises(ValueError, match="tol"):
+        validate.jacobian_test(polar_forward, disk_pdf, np.full((3, 2), 0.5), tol=0.0)
+
+
+# --------------------------------------------------------------------------- the package
+
+def test_public_names():
+    names = ["Chi2Result", "Domain", "JacobianResult", "chi2_test", "jacobian_ratio",
+             "jacobian_test", "pdf_integral", "plot_chi2", "round_trip", "sidak"]
+    assert sorted(validate.__all__) == names and dir(validate) == names
+    assert all(callable(getattr(validate, name)) for name in names)
+    assert "np" not in dir(validate) and "warnings" not in dir(validate)
+    namespace = {}
+    exec(f"from {validate.__name__} import *", namespace)
+    assert sorted(k for k in namespace if not k.startswith("__")) == names
+    assert "Adaptive binning" in validate.__doc__ and "Domains" in validate.__doc__
+
+
+def test_standalone_import_without_mcwarp():
+    """validate imports nothing from mcwarp: loaded by path with mcwarp made unimportable."""
+    code = (
+        "import sys, pathlib, importlib.util\n"
+        "sys.modules['mcwarp'] = None\n"
+        f"package = pathlib.Path({str(PACKAGE)!r})\n"
+        "spec = importlib.util.spec_from_file_location('standalone', package / '__init__.py',"
+        " submodule_search_locations=[str(package)])\n"
+        "v = importlib.util.module_from_spec(spec); sys.modules['standalone'] = v\n"
+        "spec.loader.exec_module(v)\n"
+        "r = v.chi2_test(lambda n, g: g.random(n), lambda x: (x[:, 0] >= 0) * 1.0,"
+        " v.Domain.interval(), n_samples=1000, res=5, rng=0)\n"
+        "print(r.passed, sorted(k for k in sys.modules if k.startswith('mcwarp')))\n")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["True", "['mcwarp']"], out.stdout + out.stderr
+
+
+# --------------------------------------------------------------------------- p-values
+
+SPREAD_CASES = {
+    "cosine": (cosine_sampler(TILTED), cosine_pdf(TILTED), Domain.hemisphere(TILTED), (9, 9)),
+    "ggx": (ggx_sampler(GGX_ALPHA), ggx_pdf(GGX_ALPHA), Domain.hemisphere(), (9, 9)),
+    "normal": (normal_sampler(0.0, 1.0), normal_pdf(0.0, 1.0), Domain.line(), 25),
+    "triangle": (triangle_sampler, triangle_pdf, Domain.triangle(), 9),
+}
+
+
+def test_p_values_of_correct_samplers_are_uniform():
+    """Under a correct sampler the p-value is uniform on [0, 1]: 30 seeds of each of four
+    cases (adaptive bins, 20000 samples), judged together by a Kolmogorov-Smirnov test."""
+    from scipy import stats
+    p = [validate.chi2_test(sampler, pdf, domain, n_samples=20_000, res=res, rng=seed).pvalue
+         for sampler, pdf, domain, res in SPREAD_CASES.values() for seed in range(30)]
+    assert np.isfinite(p).all()
+    assert stats.kstest(p, "uniform").pvalue >= LEVEL, np.quantile(p, [0, 0.25, 0.5, 0.75, 1])
+
+
 # --------------------------------------------------------------------------- picture
 
 def test_plot_chi2_writes_png(tmp_path):
     pytest.importorskip("matplotlib")
-    for sampler, pdf, domain in ((sphere_sampler, cosine_pdf((0, 0, 1)), Domain.hemisphere()),
-                                 (interval_sampler, interval_pdf, Domain.interval()),
-                                 (disk_sampler, disk_pdf, Domain.disk())):
-        result = validate.chi2_test(sampler, pdf, domain, n_samples=20_000, res=9, rng=0)
-        path = tmp_path / f"{domain.kind}.png"
+    cases = [(sphere_sampler, cosine_pdf((0, 0, 1)), Domain.hemisphere(), "adaptive"),
+             (sphere_sampler, cosine_pdf((0, 0, 1)), Domain.hemisphere(), "uniform"),
+             (phong_sampler(PHONG_N, (1.0, 0.0, 1.0)), phong_pdf(PHONG_N, (1.0, 0.0, 1.0)),
+              Domain.hemisphere(), "adaptive"),  # columns of their own per row
+             (interval_sampler, interval_pdf, Domain.interval(), "adaptive"),
+             (normal_sampler(0.0, 1.0), normal_pdf(0.0, 1.0), Domain.line(), "adaptive"),
+             (disk_sampler, disk_pdf, Domain.disk(), "adaptive"),
+             (*bivariate_normal((0, 0), 1, 1, 0.5), Domain.plane(), "adaptive"),
+             (triangle3_sampler, triangle3_pdf, Domain.triangle(VERTICES), "uniform")]
+    for k, (sampler, pdf, domain, bins) in enumerate(cases):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)
+            result = validate.chi2_test(sampler, pdf, domain, n_samples=20_000, res=9,
+                                        bins=bins, rng=0)
+        path = tmp_path / f"{k}-{domain.kind}.png"
         validate.plot_chi2(result, path)
         assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
 

@@ -118,12 +118,10 @@ class _Map:
     def uniform_edges(self, lo, hi, n):
         """Edges of n equal bins of [lo, hi]: equal in x when finite, else equal in p."""
         lo, hi = np.asarray(lo, dtype=np.float64), np.asarray(hi, dtype=np.float64)
-        t = np.linspace(0.0, 1.0, n + 1)
         if np.isfinite(lo).all() and np.isfinite(hi).all():
-            edges = lo[..., None] + (hi - lo)[..., None] * t
+            edges = np.linspace(lo, hi, n + 1, axis=-1)
         else:
-            p_lo, p_hi = self.p(lo), self.p(hi)
-            edges = self.x(p_lo[..., None] + (p_hi - p_lo)[..., None] * t)
+            edges = self.x(np.linspace(self.p(lo), self.p(hi), n + 1, axis=-1))
         edges[..., 0], edges[..., -1] = lo, hi
         return edges
 

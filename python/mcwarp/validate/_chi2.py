@@ -96,13 +96,13 @@ class Chi2Result:
                 f"{self.n_samples} samples, {self.observed.size} {self.bins} cells")
         if self.domain is not None:
             text += f" on {self.domain!r}"
-        if isinstance(self.seed, (int, np.integer)):
-            text += f"; rng={self.seed}"
         if self.observed_outside or self.expected_outside:
             text += (f"\n  beyond t_max: observed {self.observed_outside}, "
                      f"expected {self.expected_outside:.6g}")
         if self.message:
             text += "\n  " + self.message.replace("; ", "\n  ")
+        if isinstance(self.seed, (int, np.integer)):
+            text += f"\n  samples drawn with rng={self.seed}"
         return text
 
 
