@@ -60,19 +60,22 @@ Adaptive binning (``bins="adaptive"``, the default)
     mass (Mann and Wald's equiprobable cells [8]):
 
     * the row edges are the quantiles ``k / n_rows`` of the pdf's marginal in the row
-      coordinate (for caps, in t). The marginal is computed by the cubature on a fine
-      grid: for caps 128 logarithmic cells in t from 1e-30 up to ``t_max`` (each a whole
-      ring in phi, so the marginal is a 1-D integral after integrating phi per cell);
-      for other coordinates 64 equal cells in ``p`` of ``x = x0 + c tan(p)`` (or in x);
-      to both are added the edges of the equal bins and 4 sample quantiles per bin (so
-      the grid is fine where the samples are; the edges stay the pdf's quantiles).
-      Fine cells holding more than 1/8 of a bin's share are split, up to 12 rounds, and
-      the quantiles are interpolated within a fine cell, so a bin's mass is within
-      about a quarter of its share;
+      coordinate (for caps, in t), computed by the cubature (a 5-point rule, to 1e-3) on
+      a fine grid: for caps 128 logarithmic cells in t from 1e-30 up to ``t_max``
+      (each a whole ring in phi, so the marginal is a 1-D integral after integrating
+      phi per cell); for other coordinates 64 equal cells in ``p`` of
+      ``x = x0 + c tan(p)`` (or in x); to both are added the edges of the equal bins
+      and 6 sample quantiles per bin, so the grid is fine where the samples are (the
+      edges stay the pdf's quantiles). Each fine cell spans the whole column range, so
+      it is integrated in four pieces split at the samples' column quartiles: a density
+      narrow in the column coordinate (a lobe off the axis) is not missed between the
+      nodes. Fine cells holding more than a quarter of a bin's share are split, up to
+      12 rounds, and each quantile is interpolated within its fine cell;
     * in each row the column edges are, likewise, the quantiles of the pdf's
       distribution across that row (of phi for caps, of x or b0 across the row's chord
-      for disks and triangles, of x for boxes): a lobe off the axis, concentrated in
-      azimuth, gets narrow columns where it is;
+      for disks and triangles, of x for boxes), on a lighter fine grid (8 cells, the
+      equal bins' edges, 2 sample quantiles per bin, refined to half a bin's share): a
+      lobe off the axis, concentrated in azimuth, gets narrow columns where it is;
     * equal bins are kept, in rows or in a row's columns, wherever none would hold more
       than 1.5 equal shares (a uniform or symmetric density: the sphere, the square, the
       azimuth of a lobe about the axis), so those tests bin exactly as before;
@@ -83,13 +86,18 @@ Adaptive binning (``bins="adaptive"``, the default)
 
     The edges depend on the pdf only (the samples merely refine the fine grids), the
     expected counts are the exact integrals over whatever cells result, and the whole is
-    deterministic. The cost is the marginal computations, about as many pdf evaluations
-    again as the expected counts take. ``bins="uniform"`` keeps equal bins: equal in x
-    on [a, b] (and equal in ``p`` of ``x = x0 + tan(p)``, ``x0`` the finite end or 0, on
-    unbounded coordinates), the equal squares of [-1, 1]^2 for the disk and of [0, 1]^2
-    for the triangle (cells outside expect 0), and equal-area rectangles in (phi, t) for
-    caps. With either, a UserWarning says when one cell, or a whole row or column of
-    cells, would hold more than 10 % (and 3 equal shares) of the mass.
+    deterministic. On the 29 adaptive densities of the tests no cell holds more than 1.5
+    equal shares of the mass (most hold 0.97 to 1.15; the tests require at most 2),
+    cells cut by a disk's rim or a triangle's hypotenuse less. The cost is the marginal
+    computations: on caps 10 to 70 % more pdf evaluations than the expected counts
+    take (rows whose equal columns are kept are integrated once, at the final
+    tolerance), a few times more when every row needs columns of its own (a lobe off the
+    axis, a correlated density in the plane). ``bins="uniform"`` keeps equal bins: equal
+    in x on [a, b] (and equal in ``p`` of ``x = x0 + tan(p)``, ``x0`` the finite end or
+    0, on unbounded coordinates), the equal squares of [-1, 1]^2 for the disk and of
+    [0, 1]^2 for the triangle (cells outside expect 0), and equal-area rectangles in
+    (phi, t) for caps. With either, a UserWarning says when one cell, or a whole row or
+    column of cells, would hold more than 10 % (and 3 equal shares) of the mass.
 
 Adaptive cubature
     A fixed quadrature rule (such as the trapezoid rule of [1]) falsely rejects correct

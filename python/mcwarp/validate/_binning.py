@@ -15,7 +15,7 @@ import math
 import numpy as np
 
 from ._args import as_int
-from ._domains import HALF_PI, T_MIN, TWO_PI, cell_pieces, outer_cap_pieces
+from ._domains import HALF_PI, T_MIN, cell_pieces, outer_cap_pieces
 
 DEFAULT_RES = {"interval": 101, "square": 51, "box": 51, "disk": 51, "triangle": 51,
                "cap": (31, 31)}
@@ -118,10 +118,13 @@ class _Map:
     def uniform_edges(self, lo, hi, n):
         """Edges of n equal bins of [lo, hi]: equal in x when finite, else equal in p."""
         lo, hi = np.asarray(lo, dtype=np.float64), np.asarray(hi, dtype=np.float64)
-        if np.isfinite(lo).all() and np.isfinite(hi).all():
-            edges = np.linspace(lo, hi, n + 1, axis=-1)
-        else:
-            edges = self.x(np.linspace(self.p(lo), self.p(hi), n + 1, axis=-1))
+        finite = np.isfinite(lo) & np.isfinite(hi)
+        with np.errstate(invalid="ignore"):
+            edges = np.linspace(np.where(finite, lo, 0.0), np.where(finite, hi, 1.0), n + 1,
+                                axis=-1)
+        if not finite.all():
+            angular = self.x(np.linspace(self.p(lo), self.p(hi), n + 1, axis=-1))
+            edges = np.where(finite[..., None], edges, angular)
         edges[..., 0], edges[..., -1] = lo, hi
         return edges
 
@@ -130,6 +133,8 @@ def _scale_of(values, lo, hi):
     """Centre and scale of the tan substitution of a coordinate: the samples' median and
     half inter-quartile range (they only place the integration grid)."""
     values = values[np.isfinite(values)] if values is not None else np.empty(0)
+    if len(values) > _SAMPLE_CAP:
+        values = values[::-(-len(values) // _SAMPLE_CAP)]
     if len(values):
         q25, x0, q75 = np.quantile(values, [0.25, 0.5, 0.75])
         c = (q75 - q25) / 2.0
@@ -266,13 +271,18 @@ def _find_edges(mass, n, lo, hi, pmap, samples, *, two_stage, spec, periodic=Fal
 
     ``mass(problem, a, b[, tolerance])`` integrates the pdf over the fine cells ``[a, b]``
     of the given problems, returning (values, converged); ``samples(i)`` gives the sample
-    coordinates of problem i. With ``two_stage`` the equal bins are integrated first (to
-    ``stage_tolerance``) and kept where even; ``known`` is then (problems, masses (k, n),
-    converged (k, n)) for them, else None. Equal bins are kept where none holds more than _SNAP equal shares (finite
-    ranges only); otherwise the edges are the quantiles of a fine grid (equal cells in
-    the fine parameter, the equal bins' edges, sample quantiles, ``special`` points),
-    refined until every fine cell holds at most 1/(share n) of the problem's mass.
-    Zero-mass ends of the support (not on periodic coordinates) get a bin of their own.
+    coordinates of problem i.
+
+    Equal bins are kept where none holds more than _SNAP equal shares (finite ranges
+    only); with ``two_stage`` they are integrated and checked first (to
+    ``stage_tolerance``), and ``known`` is (problems, masses (k, n), converged (k, n))
+    of those kept, else None. Otherwise the edges are the quantiles of a fine grid
+    (``spec``: equal cells in the fine parameter, the equal bins' edges, sample
+    quantiles, ``special`` points), refined until every fine cell holds at most
+    1/(share n) of the problem's mass, the quantile interpolated linearly in the fine
+    parameter within its fine cell. Zero-mass ends of the support (not on periodic
+    coordinates) get a bin of their own, their edge located by splitting the fine cell
+    at the end of the support into eighths, _SUPPORT_ROUNDS times.
     """
     n_problems = len(lo)
     finite = np.isfinite(lo) & np.isfinite(hi)

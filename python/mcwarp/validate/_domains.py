@@ -299,10 +299,6 @@ class Domain:
 
     # ----------------------------------------------------------------- geometry
 
-    @property
-    def _is_2d(self):
-        return self.kind != "interval"
-
     def _column_range(self):
         """(lo, hi) of the column coordinate over the whole domain."""
         kind = self.kind

@@ -133,10 +133,7 @@ def pdf_integral(pdf, domain, *, rtol=1e-6, t_min=1e-30, breaks=()):
 
 def _jacobian(forward, pdf, u, h):
     """``pdf(forward(u)) * |det J(u)|`` by central differences, and u as (n, d)."""
-    try:
-        h = as_positive(h, "h")
-    except ValueError:
-        raise
+    h = as_positive(h, "h")
     u_in = np.asarray(u, dtype=np.float64)
     one_d = u_in.ndim == 1 or (u_in.ndim == 2 and u_in.shape[1] == 1)
     if not (one_d or (u_in.ndim == 2 and u_in.shape[1] == 2)):
