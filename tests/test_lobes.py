@@ -467,11 +467,11 @@ def _domain(stem, params, tail=1e-3):
     if "von_mises" in stem:
         return validate.Domain.cap(axis, vmf_t_quantile(params[0], 1 - tail))
     if "henyey" in stem:
-        # HG has power-law tails: for sharp lobes a cap holding all but 1e-3 of the mass
-        # puts the whole lobe in its first row of cells; half the mass resolves it
+        # HG has power-law tails: the whole sphere about the lobe, whose rows the validator's
+        # default (adaptive) binning places at the pdf's own quantiles
         g = params[0]
         lobe = axis if g >= 0 else tuple(-c for c in axis)
-        return validate.Domain.cap(lobe, hg_t_quantile(g, 0.5 if abs(g) >= 0.99 else 1 - tail))
+        return validate.Domain.sphere(lobe)
     if "cone" in stem:
         return validate.Domain.cap(axis, cone_t(params[0]))
     if "cap" in stem:
@@ -512,7 +512,8 @@ POWER = [  # (stem, params, the pdf's wrong parameters or scale, or the sampler'
     ("square_to_von_mises_fisher_axis", (1e5, TRAP_AXIS), {"pdf_params": (1.02e5, TRAP_AXIS)}),
     ("square_to_henyey_greenstein", (0.5,), {"pdf_params": (0.51,)}),
     ("square_to_henyey_greenstein_axis", (-0.9, TRAP_AXIS), {"pdf_params": (-0.918, TRAP_AXIS)}),
-    ("square_to_henyey_greenstein", (0.99,), {"pdf_params": (0.99 * 1.0002,)}),  # 1 - g 2 % off
+    # 1 - g 2 % off: a sharp lobe whose mass barely moves (4e6 samples, see below)
+    ("square_to_henyey_greenstein", (0.99,), {"pdf_params": (0.99 * 1.0002,)}),
     ("square_to_uniform_sphere_equal_area", (), {"pdf_scale": 1.02}),
     ("square_to_uniform_cone_axis", (0.1, TRAP_AXIS), {"sample_params": (0.102, TRAP_AXIS)}),
     ("square_to_uniform_cone_axis", (1e-3, TRAP_AXIS), {"sample_params": (1.02e-3, TRAP_AXIS)}),
@@ -526,7 +527,10 @@ def test_chi2_power_rejects_a_2_percent_error(stem, params, wrong, dtype):
     """The same chi-square test with kappa, g (or 1 - g) 2 % off in the pdf, the pdf 2 %
     high, or samples from a cone 2 % wider, must reject."""
     sampler, pdf = _case(stem, params, dtype, **wrong)
-    res = validate.chi2_test(sampler, pdf, _domain(stem, params), n_samples=N_CHI2,
+    # g = 0.99 vs 0.9902 shifts cell probabilities by under 1 %: the statistic's excess
+    # grows as n eps^2, so that case takes 4e6 samples (the control at 1e6 passes above)
+    n = 4 * N_CHI2 if params == (0.99,) else N_CHI2
+    res = validate.chi2_test(sampler, pdf, _domain(stem, params), n_samples=n,
                              seed=seed_of("chi2", stem, params, dtype.__name__), alpha=ALPHA_TEST)
     assert not res.passed and res.pvalue < ALPHA_TEST, str(res)
 
