@@ -7,6 +7,7 @@
 #define MCWARP_RECTANGLE_H
 
 #include "mcwarp/common.h"
+#include "mcwarp/registry.h" /* the parameter id in the status of a refused rectangle */
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"

@@ -130,7 +130,11 @@
 
 #define MCW_REGISTRY_PROFILE(X)
 #define MCW_REGISTRY_TRIANGLE(X)
-#define MCW_REGISTRY_RECTANGLE(X)
+#define MCW_REGISTRY_RECTANGLE(X)                                                      \
+    X(square_to_spherical_rectangle, rectangle, 2, 3, MCW_P_RECTANGLE, 1,              \
+      spherical_rectangle_to_square, solid_angle, sphere,                              \
+      "uniform direction in the solid angle of a rectangle (Urena's area-preserving map, stable for tiny, distant and edge-on rectangles)", \
+      "C. Urena, M. Fajardo, A. King, An Area-Preserving Parametrization for Spherical Rectangles, EGSR 2013 (CGF 32(4)); solid angle: A. Van Oosterom, J. Strackee, IEEE Trans. Biomed. Eng. 30(2), 1983")
 #define MCW_REGISTRY_VMF(X)
 #define MCW_REGISTRY_HG(X)
 

@@ -1,1 +1,522 @@
-/* mcwarp/impl/rectangle.inl -- body of mcwarp/rectangle.h for one precision (see impl/prec_begin.h). */
+/* mcwarp/impl/rectangle.inl -- body of mcwarp/rectangle.h for one precision (see impl/prec_begin.h).
+ *
+ * Uniform directions in the solid angle of a rectangle: the area-preserving map of
+ * C. Urena, M. Fajardo, A. King, "An Area-Preserving Parametrization for Spherical
+ * Rectangles", Computer Graphics Forum 32(4) (EGSR 2013), rewritten so that it keeps its
+ * accuracy where the textbook forms cancel: small and distant rectangles (1e-8 sr and
+ * less), rectangles seen nearly edge-on, viewpoints near the rectangle's plane, in float32
+ * as well as float64.
+ *
+ * The rectangle.  corner s, edges ex and ey, relative to the viewpoint (the origin).  ex and
+ * ey must be perpendicular to within |ex.ey| <= 1e-4 |ex||ey|; what is sampled is the exact
+ * rectangle with corner s, edge ex and edge ey' = ey - (ex.ey / ex.ex) ex (the part of ey
+ * perpendicular to ex: ey itself when the edges are exactly perpendicular), in the plane
+ * through s spanned by ex and ey.
+ *
+ * The local frame.  x along ex, y along ey', z along the plane's normal, oriented so that
+ * the rectangle lies at height z > 0: the rectangle is [x0, x1] x [y0, y1] in the plane
+ * z = z0.  The preparation (mcw_spherical_rectangle_setup) computes these local coordinates
+ * from the exact inputs, scaled by a power of two (exact), with error-free transformations
+ * (two-sum, two-product by fma, K-fold compensated sums): x0 = s.ex / |ex|,
+ * y0 = s.ey' / |ey'| and z0 = |s.(ex x ey)| / |ex x ey| carry a relative error of a few ulps
+ * however the viewpoint sits (z0 = 1e-6 |s| is exact to a few ulps, where the dot product
+ * with a rounded normal would keep no digit).  Everything after that works in local
+ * coordinates and in forms without cancellation:
+ *
+ * Solid angle.  The rectangle is cut along the lines x = 0 and y = 0 (through the foot of
+ * the viewpoint) into at most four pieces, each inside one quadrant, so every corner vector
+ * of a piece has non-negative coordinates.  Each piece is two triangles, whose solid angles
+ * are Van Oosterom & Strackee's tan(O/2) = a.(b x c) / (|a||b||c| + (a.b)|c| + (a.c)|b| +
+ * (b.c)|a|) ("The solid angle of a plane triangle", IEEE Trans. Biomed. Eng. 30(2), 1983):
+ * the triple product is z0 times the piece's edge lengths (exact), every dot product is a
+ * sum of non-negative terms, so no step cancels.  The half-angles of the (up to eight)
+ * triangles add by complex multiplication of (1 - t1 t2, t1 + t2) factors, and one atan2
+ * gives the total.  Measured: within 2 ulps of a 50-digit reference for unit squares at
+ * distances 1 ... 1e4, face-on, oblique and edge-on (viewpoint 1e-6 of the size above the
+ * plane), where the angle-sum form g0 + g1 + g2 + g3 - 2 pi keeps no digit in float32 below
+ * about 1e-6 sr.
+ *
+ * First coordinate.  x_u solves Omega([x0, x_u] x [y0, y1]) = u0 Omega, or for u0 > 1/2
+ * Omega([x_u, x1] x [y0, y1]) = (1 - u0) Omega, the sub-rectangle's solid angle computed by
+ * the same stable formula, so the residual is accurate relative to the smaller part (the
+ * cdf's flat tails, where the density is 1e-6 of its peak, keep their precision).  Start:
+ * Urena's closed form sin(phi) = sin A / sqrt((b1 - b0)^2 + 4 b0 b1 sin^2(A/2)), phi the
+ * angle of the moving edge's plane (x = z0 tan phi), A the signed solid angle of
+ * [0, x_u] x [y0, y1], b_j = y_j / sqrt(y_j^2 + z0^2); where |sin phi| is near 1 (x_u >> z0,
+ * the edge-on case, where 1 - sin^2 phi cancels) the start is linear in phi instead.  Then
+ * Halley steps (the derivative is z0 (h1 - h0) / (x^2 + z0^2), the second derivative in
+ * closed form) inside a bracket, with bisection when a step leaves it, until the step is
+ * below sqrt(eps)/4 of sqrt(x^2 + z0^2) (the next step would be below an ulp): 1 to 3
+ * residual evaluations in the cases measured, at most MCW__RECT_MAXIT.
+ *
+ * Second coordinate.  Urena's h_v = h0 + u1 (h1 - h0), h_j = y_j / sqrt(d^2 + y_j^2),
+ * d^2 = x_u^2 + z0^2, y_v = h_v d / sqrt(1 - h_v^2), with h1 - h0 computed as a difference
+ * of square roots without cancellation, and 1 - h_v^2 = (1 - h_v)(1 + h_v) from
+ * 1 -+ h_v = (1 - u1)(1 -+ h0) + u1 (1 -+ h1), where 1 -+ h_j near 0 is d^2 / (r (r + |y|)):
+ * sums of non-negative terms, accurate even when h_v is 1 - 1e-12.
+ *
+ * Directions.  The point (x_u, y_v, z0) is turned into a unit direction by the rounded
+ * frame; the direction is then known to a few ulps of 1 absolute (its angle), which is all a
+ * unit vector can hold: a rectangle 1e-4 rad across is resolved to ~1e-3 of its size in
+ * float32.  The density is 1 / Omega inside the rectangle's cone, widened by an angular
+ * slack of MCW_SUPPORT_SLACK (8 ulps of 1) so that every produced sample has pdf > 0, and 0
+ * outside.  The inverse intersects the direction with the plane and evaluates the cdfs by
+ * the same stable formulas; it is backward stable (exact for a direction within a few ulps
+ * of 1 of the given one), so its error in u is that of the direction times the condition
+ * number, about 1 / (the rectangle's angular size across the direction).
+ *
+ * Range: every finite rectangle with non-zero, perpendicular (1e-4) edges and the viewpoint
+ * off its plane, with solid angle >= the smallest normal number, and the viewpoint's height
+ * z0 >= 2^-55 (float32) / 2^-503 (float64) times the largest input coordinate (closer to
+ * the plane some intermediate would underflow): the setup refuses anything else with
+ * MCW_ERR_PARAM - MCW__PID_rectangle and fills the struct with NaN, so that every function
+ * returns NaN (the scalar API's convention).
+ */
+
+#if MCW_PREC == 32
+#define MCW__RECT_FMA fmaf
+#define MCW__RECT_FREXP frexpf
+#define MCW__RECT_LDEXP ldexpf
+#define MCW__RECT_CONV 0x1p-14f      /* Halley: stop when the step is below this of d */
+#define MCW__RECT_Z_MIN 0x1p-55f     /* smallest height z0 (coordinates scaled to <= 1) */
+#define MCW__RECT_TINY 0x1p-126f     /* smallest normal number */
+#else
+#define MCW__RECT_FMA fma
+#define MCW__RECT_FREXP frexp
+#define MCW__RECT_LDEXP ldexp
+#define MCW__RECT_CONV 0x1p-28
+#define MCW__RECT_Z_MIN 0x1p-503
+#define MCW__RECT_TINY 0x1p-1022
+#endif
+#ifndef MCW__RECT_MAXIT
+#define MCW__RECT_MAXIT 24 /* residual evaluations per sample, at most */
+#endif
+
+/** A rectangle prepared for sampling (mcw_spherical_rectangle_setup): its local frame and
+ *  coordinates, solid angle and the constants of the sampling map.  Lengths are in units
+ *  of the input scaled by a power of two (so that the largest input coordinate is in
+ *  [0.5, 1)); directions do not depend on the scale. */
+typedef struct MCW_FN(mcw_spherical_rectangle) {
+    MCW_VEC3 ax, ay, az;      /* world directions of the local axes: ex / |ex|, ey' / |ey'|,
+                                 and the plane's normal pointing from the viewpoint to it */
+    MCW_T x0, x1, y0, y1, z0; /* the rectangle [x0, x1] x [y0, y1] at height z0 > 0 */
+    MCW_T wx, wy;             /* its edge lengths |ex|, |ey'| (scaled) */
+    MCW_T solid_angle;        /* Omega, in steradians */
+    MCW_T pdf;                /* 1 / Omega */
+    MCW_T g0, g1;             /* signed solid angles of [0, x0] x Y and [0, x1] x Y */
+    MCW_T b0, b1, db;         /* y_j / sqrt(y_j^2 + z0^2) and b1 - b0 */
+    MCW_T dphi_turns;         /* (atan(x1 / z0) - atan(x0 / z0)) / (2 pi) */
+    MCW_T cx0, sx0, cx1, sx1; /* inward normals of the edge planes x = x0, x = x1, y = y0, */
+    MCW_T cy0, sy0, cy1, sy1; /* y = y1: (cx0, 0, -sx0), (-cx1, 0, sx1), (0, cy0, -sy0), ... */
+} MCW_FN(mcw_spherical_rectangle);
+
+/* ------------------------------------------------------------------ exact arithmetic */
+
+/* a + b = s + *err exactly (Knuth's TwoSum; any rounding-to-nearest, no branch). */
+static inline MCW_T MCW_FN(mcw__rect_two_sum)(MCW_T a, MCW_T b, MCW_T *err) {
+    MCW_T s = a + b, bb = s - a;
+    *err = (a - (s - bb)) + (b - bb);
+    return s;
+}
+
+/* a * b = p + *err exactly (barring underflow), by a fused multiply-add. */
+static inline MCW_T MCW_FN(mcw__rect_two_prod)(MCW_T a, MCW_T b, MCW_T *err) {
+    MCW_T p = a * b;
+    *err = MCW__RECT_FMA(a, b, -p);
+    return p;
+}
+
+/* The sum of p[0 .. n-1] (n >= 1) as if computed in three times the working precision and
+ * rounded (Ogita, Rump & Oishi, "Accurate sum and dot product", SIAM J. Sci. Comput. 26(6),
+ * 2005, SumK with K = 3): two error-free sweeps, then a plain sum.  p is overwritten. */
+static inline MCW_T MCW_FN(mcw__rect_sum3)(MCW_T *p, int n) {
+    int i, k;
+    MCW_T s = 0;
+    for (k = 0; k < 2; ++k)
+        for (i = 1; i < n; ++i) p[i] = MCW_FN(mcw__rect_two_sum)(p[i], p[i - 1], &p[i - 1]);
+    for (i = 0; i < n - 1; ++i) s += p[i];
+    return s + p[n - 1];
+}
+
+/* The six exact terms of a.b (products and their errors) appended to t at *n. */
+static inline void MCW_FN(mcw__rect_dot_terms)(MCW_VEC3 a, MCW_VEC3 b, MCW_T scale, MCW_T *t,
+                                               int *n) {
+    t[*n] = MCW_FN(mcw__rect_two_prod)(a.x, scale * b.x, &t[*n + 1]);
+    t[*n + 2] = MCW_FN(mcw__rect_two_prod)(a.y, scale * b.y, &t[*n + 3]);
+    t[*n + 4] = MCW_FN(mcw__rect_two_prod)(a.z, scale * b.z, &t[*n + 5]);
+    *n += 6;
+}
+
+/* ------------------------------------------------------------------ solid angles */
+
+/* The complex factor (1 - t1 t2) + i (t1 + t2) whose argument is half the solid angle of
+ * the rectangle [a0, a1] x [b0, b1] at height z > 0, for 0 <= a0 <= a1, 0 <= b0 <= b1 (one
+ * quadrant about the foot of the viewpoint), with its widths wa = a1 - a0, wb = b1 - b0
+ * given accurately.  t1, t2 are tan(O/2) of its triangles (p00, p10, p11) and
+ * (p00, p11, p01) by Van Oosterom & Strackee: numerators z wa wb, denominators sums of
+ * non-negative terms.  Each O/2 <= pi/4, so t1 t2 <= tan^2(pi/8) and 1 - t1 t2 >= 0.82. */
+static inline void MCW_FN(mcw__rect_quadrant)(MCW_T a0, MCW_T a1, MCW_T wa, MCW_T b0, MCW_T b1,
+                                              MCW_T wb, MCW_T z, MCW_T *re, MCW_T *im) {
+    MCW_T z2 = z * z;
+    MCW_T r00 = MCW_SQRT(a0 * a0 + b0 * b0 + z2), r10 = MCW_SQRT(a1 * a1 + b0 * b0 + z2);
+    MCW_T r11 = MCW_SQRT(a1 * a1 + b1 * b1 + z2), r01 = MCW_SQRT(a0 * a0 + b1 * b1 + z2);
+    MCW_T aa = a0 * a1 + z2;
+    MCW_T d1 = r00 * r10 * r11 + (aa + b0 * b0) * r11 + (aa + b0 * b1) * r10 +
+               (a1 * a1 + b0 * b1 + z2) * r00;
+    MCW_T d2 = r00 * r11 * r01 + (aa + b0 * b1) * r01 + (a0 * a0 + b0 * b1 + z2) * r11 +
+               (aa + b1 * b1) * r00;
+    MCW_T t = z * wa * wb;
+    MCW_T t1 = t / d1, t2 = t / d2;
+    *re = 1 - t1 * t2;
+    *im = t1 + t2;
+}
+
+/* The pieces of [lo, hi] (width w = hi - lo) on either side of 0, mirrored to [0, inf):
+ * returns their number (1 or 2) and writes (start, end, width) of each. */
+static inline int MCW_FN(mcw__rect_split)(MCW_T lo, MCW_T hi, MCW_T w, MCW_T *p) {
+    if (lo >= 0) {
+        p[0] = lo, p[1] = hi, p[2] = w;
+        return 1;
+    }
+    if (hi <= 0) {
+        p[0] = -hi, p[1] = -lo, p[2] = w;
+        return 1;
+    }
+    p[0] = 0, p[1] = hi, p[2] = hi;
+    p[3] = 0, p[4] = -lo, p[5] = -lo;
+    return 2;
+}
+
+/* Solid angle of the rectangle [x0, x1] x [y0, y1] at height z > 0 seen from the origin
+ * (widths wx = x1 - x0, wy = y1 - y0 given accurately): the product of the quadrant
+ * factors, one atan2.  The half-angles sum to at most pi.  0 for an empty rectangle. */
+static inline MCW_T MCW_FN(mcw__rect_solid_angle)(MCW_T x0, MCW_T x1, MCW_T wx, MCW_T y0,
+                                                  MCW_T y1, MCW_T wy, MCW_T z) {
+    MCW_T px[6], py[6], re = 1, im = 0;
+    int nx = MCW_FN(mcw__rect_split)(x0, x1, wx, px), ny = MCW_FN(mcw__rect_split)(y0, y1, wy, py);
+    int i, j;
+    for (i = 0; i < nx; ++i)
+        for (j = 0; j < ny; ++j) {
+            MCW_T qr, qi, r;
+            MCW_FN(mcw__rect_quadrant)(px[3 * i], px[3 * i + 1], px[3 * i + 2], py[3 * j],
+                                       py[3 * j + 1], py[3 * j + 2], z, &qr, &qi);
+            r = re * qr - im * qi;
+            im = re * qi + im * qr;
+            re = r;
+        }
+    return 2 * MCW_ATAN2(im, re);
+}
+
+/* h(yb) - h(ya) for h(y) = y / sqrt(d2 + y^2), ya <= yb, without cancellation: for ya, yb of
+ * one sign d2 (yb - ya)(|ya| + |yb|) / (ra rb (|yb| ra + |ya| rb)), else the plain
+ * difference (of opposite signs).  ra, rb are sqrt(d2 + y^2), given. */
+static inline MCW_T MCW_FN(mcw__rect_dh)(MCW_T ya, MCW_T yb, MCW_T ra, MCW_T rb, MCW_T d2) {
+    MCW_T aa = MCW_FABS(ya), ab = MCW_FABS(yb);
+    return (ya >= 0 || yb <= 0) ? d2 * (yb - ya) * (aa + ab) / (ra * rb * (ab * ra + aa * rb))
+                                : yb / rb - ya / ra;
+}
+
+/* ------------------------------------------------------------------ preparation */
+
+/* The struct filled with NaN (what a refused rectangle gives: NaN from every function). */
+static inline void MCW_FN(mcw__rect_fill_nan)(MCW_FN(mcw_spherical_rectangle) *r) {
+    MCW_VEC3 n = MCW_FN(mcw_make_vec3)(MCW_NAN, MCW_NAN, MCW_NAN);
+    r->ax = r->ay = r->az = n;
+    r->x0 = r->x1 = r->y0 = r->y1 = r->z0 = r->wx = r->wy = MCW_NAN;
+    r->solid_angle = r->pdf = r->g0 = r->g1 = r->b0 = r->b1 = r->db = r->dphi_turns = MCW_NAN;
+    r->cx0 = r->sx0 = r->cx1 = r->sx1 = r->cy0 = r->sy0 = r->cy1 = r->sy1 = MCW_NAN;
+}
+
+/* The unit inward normal (c, s) of the plane through the origin and the edge line at
+ * coordinate e, height z: c = z / sqrt(z^2 + e^2), s = e / sqrt(z^2 + e^2). */
+static inline void MCW_FN(mcw__rect_edge_normal)(MCW_T e, MCW_T z, MCW_T *c, MCW_T *s) {
+    MCW_T n = MCW_SQRT(z * z + e * e);
+    *c = z / n;
+    *s = e / n;
+}
+
+/** Prepare the rectangle with the given corner and edges (relative to the viewpoint) for
+ *  sampling: the local frame, the local coordinates computed exactly to a few ulps by
+ *  error-free transformations, the solid angle and the constants of the map (see the top of
+ *  mcwarp/impl/rectangle.inl).  Prepare a light once per shading point and sample it many
+ *  times.  Returns MCW_OK, or MCW_ERR_PARAM - MCW__PID_rectangle (and *out filled with NaN)
+ *  when a value is not finite, an edge is zero, the edges are not perpendicular to within
+ *  |ex.ey| <= 1e-4 |ex||ey|, the viewpoint lies in the rectangle's plane or closer to it than
+ *  2^-55 (float32) / 2^-503 (float64) of the largest input coordinate, or the solid angle is
+ *  not a normal number.  Not perpendicular edges: the rectangle of edges ex and
+ *  ey' = ey - (ex.ey / ex.ex) ex is sampled. */
+static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC3 edge_x,
+                                                        MCW_VEC3 edge_y,
+                                                        MCW_FN(mcw_spherical_rectangle) *out) {
+    const int refused = MCW_ERR_PARAM - MCW__PID_rectangle;
+    MCW_FN(mcw_spherical_rectangle) r;
+    MCW_T v[9], m = 0, scale, t[24], c, exx, eyy, exy, lx, wy, nn, h, x0, y0, z0, e[4];
+    MCW_VEC3 s, ex, ey, nh;
+    int i, n, k, expo;
+    if (!out) return refused;
+    MCW_FN(mcw__rect_fill_nan)(out);
+    v[0] = corner.x, v[1] = corner.y, v[2] = corner.z;
+    v[3] = edge_x.x, v[4] = edge_x.y, v[5] = edge_x.z;
+    v[6] = edge_y.x, v[7] = edge_y.y, v[8] = edge_y.z;
+    for (i = 0; i < 9; ++i) {
+        if (!isfinite(v[i])) return refused;
+        m = MCW_FABS(v[i]) > m ? MCW_FABS(v[i]) : m;
+    }
+    if (!(m > 0)) return refused;
+    /* scale by a power of two (exact) so that the largest coordinate is in [0.5, 1) */
+    (void)MCW__RECT_FREXP(m, &expo);
+    scale = MCW__RECT_LDEXP(MCW_R(1.0), -expo);
+    for (i = 0; i < 9; ++i) v[i] *= scale;
+    s = MCW_FN(mcw_make_vec3)(v[0], v[1], v[2]);
+    ex = MCW_FN(mcw_make_vec3)(v[3], v[4], v[5]);
+    ey = MCW_FN(mcw_make_vec3)(v[6], v[7], v[8]);
+
+    exx = MCW_FN(mcw_dot)(ex, ex);
+    eyy = MCW_FN(mcw_dot)(ey, ey);
+    if (!(exx > 0 && eyy > 0)) return refused;
+    n = 0;
+    MCW_FN(mcw__rect_dot_terms)(ex, ey, MCW_R(1.0), t, &n);
+    exy = MCW_FN(mcw__rect_sum3)(t, n);
+    if (!(MCW_FABS(exy) <= MCW_R(1e-4) * MCW_SQRT(exx) * MCW_SQRT(eyy))) return refused;
+    lx = MCW_SQRT(exx);
+    c = exy / exx;                    /* ey' = ey - c ex */
+    wy = MCW_SQRT(eyy - c * exy);     /* |ey'|, c exy <= 1e-8 eyy: no cancellation */
+
+    /* N = ex x ey, each component an exact four-term expansion; h = s.N from 24 terms */
+    n = 0;
+    {
+        const MCW_T *a = &v[3], *b = &v[6];
+        MCW_T comp[3];
+        for (i = 0; i < 3; ++i) {
+            int j = (i + 1) % 3, l = (i + 2) % 3;
+            e[0] = MCW_FN(mcw__rect_two_prod)(a[j], b[l], &e[1]);
+            e[2] = MCW_FN(mcw__rect_two_prod)(-a[l], b[j], &e[3]);
+            for (k = 0; k < 4; ++k) t[n + 2 * k] = MCW_FN(mcw__rect_two_prod)(v[i], e[k], &t[n + 2 * k + 1]);
+            n += 8;
+            comp[i] = MCW_FN(mcw__rect_sum3)(e, 4);
+        }
+        nh = MCW_FN(mcw_make_vec3)(comp[0], comp[1], comp[2]);
+    }
+    h = MCW_FN(mcw__rect_sum3)(t, n);
+    nn = MCW_SQRT(MCW_FN(mcw_dot)(nh, nh));
+    z0 = MCW_FABS(h) / nn;
+    /* x0 = s.ex / |ex|, y0 = (s.ey - c s.ex) / |ey'| */
+    n = 0;
+    MCW_FN(mcw__rect_dot_terms)(s, ex, MCW_R(1.0), t, &n);
+    x0 = MCW_FN(mcw__rect_sum3)(t, n) / lx;
+    n = 0;
+    MCW_FN(mcw__rect_dot_terms)(s, ey, MCW_R(1.0), t, &n);
+    MCW_FN(mcw__rect_dot_terms)(s, ex, -c, t, &n);
+    y0 = MCW_FN(mcw__rect_sum3)(t, n) / wy;
+    if (!(nn > 0 && z0 >= MCW__RECT_Z_MIN && isfinite(x0) && isfinite(y0))) return refused;
+
+    r.ax = MCW_FN(mcw_make_vec3)(ex.x / lx, ex.y / lx, ex.z / lx);
+    r.ay = MCW_FN(mcw_make_vec3)((ey.x - c * ex.x) / wy, (ey.y - c * ex.y) / wy,
+                                 (ey.z - c * ex.z) / wy);
+    nn = h > 0 ? nn : -nn;
+    r.az = MCW_FN(mcw_make_vec3)(nh.x / nn, nh.y / nn, nh.z / nn);
+    r.x0 = x0, r.x1 = x0 + lx, r.wx = lx;
+    r.y0 = y0, r.y1 = y0 + wy, r.wy = wy;
+    r.z0 = z0;
+    r.solid_angle = MCW_FN(mcw__rect_solid_angle)(r.x0, r.x1, r.wx, r.y0, r.y1, r.wy, z0);
+    r.pdf = 1 / r.solid_angle;
+    if (!(r.solid_angle >= MCW__RECT_TINY && isfinite(r.pdf))) return refused;
+    /* constants of the sampling map */
+    r.g0 = x0 >= 0 ? MCW_FN(mcw__rect_solid_angle)(0, x0, x0, r.y0, r.y1, wy, z0)
+                   : -MCW_FN(mcw__rect_solid_angle)(x0, 0, -x0, r.y0, r.y1, wy, z0);
+    r.g1 = r.x1 >= 0 ? MCW_FN(mcw__rect_solid_angle)(0, r.x1, r.x1, r.y0, r.y1, wy, z0)
+                     : -MCW_FN(mcw__rect_solid_angle)(r.x1, 0, -r.x1, r.y0, r.y1, wy, z0);
+    {
+        MCW_T q0 = MCW_SQRT(r.y0 * r.y0 + z0 * z0), q1 = MCW_SQRT(r.y1 * r.y1 + z0 * z0);
+        r.b0 = r.y0 / q0;
+        r.b1 = r.y1 / q1;
+        r.db = MCW_FN(mcw__rect_dh)(r.y0, r.y1, q0, q1, z0 * z0);
+    }
+    r.dphi_turns = MCW_ATAN2(z0 * lx, z0 * z0 + r.x0 * r.x1) * MCW_INV_2PI;
+    MCW_FN(mcw__rect_edge_normal)(r.x0, z0, &r.cx0, &r.sx0);
+    MCW_FN(mcw__rect_edge_normal)(r.x1, z0, &r.cx1, &r.sx1);
+    MCW_FN(mcw__rect_edge_normal)(r.y0, z0, &r.cy0, &r.sy0);
+    MCW_FN(mcw__rect_edge_normal)(r.y1, z0, &r.cy1, &r.sy1);
+    *out = r;
+    return MCW_OK;
+}
+
+/* Validate a rectangle for the batch kernels (9 values: corner, edge_x, edge_y) and
+ * prepare it: nonzero when mcw_spherical_rectangle_setup refuses it. */
+static inline int MCW_FN(mcw__param_rectangle)(const MCW_T *in, MCW_FN(mcw_spherical_rectangle) *out) {
+    if (!in) return 1;
+    return MCW_FN(mcw_spherical_rectangle_setup)(MCW_FN(mcw_make_vec3)(in[0], in[1], in[2]),
+                                                 MCW_FN(mcw_make_vec3)(in[3], in[4], in[5]),
+                                                 MCW_FN(mcw_make_vec3)(in[6], in[7], in[8]),
+                                                 out) != MCW_OK;
+}
+
+/* ------------------------------------------------------------------ the map */
+
+/* Solid angle of [a, b] x [y0, y1] for x0 <= a <= b <= x1 (width b - a rounded once). */
+static inline MCW_T MCW_FN(mcw__rect_strip)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_T a,
+                                            MCW_T b) {
+    return MCW_FN(mcw__rect_solid_angle)(a, b, b - a, r->y0, r->y1, r->wy, r->z0);
+}
+
+/* x_u of the sample u0 in [0, 1 - ulp]: the root of the stable residual by Halley steps
+ * from Urena's closed form (see the top of this file).  Result in [x0, x1]. */
+static inline MCW_T MCW_FN(mcw__rect_sample_x)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_T u0) {
+    const MCW_T z = r->z0, z2 = r->z0 * r->z0, y0 = r->y0, y1 = r->y1;
+    const int upper = u0 > MCW_R(0.5);
+    const MCW_T rest = (1 - u0) * r->solid_angle; /* 1 - u0 is exact for u0 >= 1/2 */
+    const MCW_T target = u0 * r->solid_angle;
+    MCW_T lo = r->x0, hi = r->x1, x, a, sh, ch, dn, sg;
+    int it;
+    if (!(target == target)) return target; /* NaN u0 or a refused rectangle */
+    /* start: Urena's closed form, sin(phi) from A = signed solid angle of [0, x_u] x Y */
+    a = upper ? r->g1 - rest : r->g0 + target;
+    MCW_FN(mcw_sincos_turns)(a * MCW_INV_4PI, &sh, &ch);
+    dn = r->db * r->db + 4 * r->b0 * r->b1 * sh * sh;
+    sg = 2 * sh * ch / MCW_SQRT(dn);
+    if (dn > 0 && MCW_FABS(sg) <= MCW_R(0.99)) {
+        x = z * sg / MCW_SQRT((1 - sg) * (1 + sg));
+    } else { /* near the plane (x_u >> z0): linear in the edge plane's angle phi instead */
+        MCW_T sp, cp, den;
+        MCW_FN(mcw_sincos_turns)((upper ? 1 - u0 : u0) * r->dphi_turns, &sp, &cp);
+        if (upper) {
+            den = z * cp + r->x1 * sp;
+            x = den > 0 ? z * (r->x1 * cp - z * sp) / den : r->x0;
+        } else {
+            den = z * cp - r->x0 * sp;
+            x = den > 0 ? z * (r->x0 * cp + z * sp) / den : r->x1;
+        }
+    }
+    x = x > lo ? (x < hi ? x : hi) : lo; /* NaN goes to lo */
+    for (it = 0; it < MCW__RECT_MAXIT; ++it) {
+        MCW_T f = upper ? rest - MCW_FN(mcw__rect_strip)(r, x, r->x1)
+                        : MCW_FN(mcw__rect_strip)(r, r->x0, x) - target;
+        MCW_T d2, r0, r1, g, gp, nu, kappa, xn;
+        int converged;
+        if (f < 0) lo = x;
+        else if (f > 0) hi = x;
+        else break;
+        /* f' = z g / d2 with g = h1 - h0; f'' / f' = g' / g - 2 x / d2 */
+        d2 = x * x + z2;
+        r0 = MCW_SQRT(d2 + y0 * y0);
+        r1 = MCW_SQRT(d2 + y1 * y1);
+        g = MCW_FN(mcw__rect_dh)(y0, y1, r0, r1, d2);
+        gp = -x * (y1 / (r1 * r1 * r1) - y0 / (r0 * r0 * r0));
+        nu = f * d2 / (z * g);               /* -(Newton step) */
+        kappa = gp / g - 2 * x / d2;         /* f'' / f' */
+        xn = x - nu / (1 - MCW_R(0.5) * nu * kappa);
+        converged = MCW_FABS(xn - x) <= MCW__RECT_CONV * MCW_SQRT(d2);
+        if (!(xn >= lo && xn <= hi)) { /* outside the bracket (or NaN): bisect */
+            xn = MCW_R(0.5) * (lo + hi);
+            converged = 0;
+        }
+        x = xn;
+        if (converged) break;
+    }
+    return x;
+}
+
+/* y_v of the sample u1 in [0, 1 - ulp] on the line x = x_u: h_v = h0 + u1 (h1 - h0),
+ * y_v = h_v d / sqrt((1 - h_v)(1 + h_v)) with 1 -+ h_v as sums of non-negative terms. */
+static inline MCW_T MCW_FN(mcw__rect_sample_y)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_T x,
+                                               MCW_T u1) {
+    const MCW_T y0 = r->y0, y1 = r->y1;
+    MCW_T d2 = x * x + r->z0 * r->z0;
+    MCW_T r0 = MCW_SQRT(d2 + y0 * y0), r1 = MCW_SQRT(d2 + y1 * y1);
+    MCW_T h0 = y0 / r0, h1 = y1 / r1, v = 1 - u1;
+    /* 1 - h and 1 + h: d2 / (r (r + |y|)) on the side where they are small */
+    MCW_T m0 = y0 > 0 ? d2 / (r0 * (r0 + y0)) : 1 - h0;
+    MCW_T p0 = y0 < 0 ? d2 / (r0 * (r0 - y0)) : 1 + h0;
+    MCW_T m1 = y1 > 0 ? d2 / (r1 * (r1 + y1)) : 1 - h1;
+    MCW_T p1 = y1 < 0 ? d2 / (r1 * (r1 - y1)) : 1 + h1;
+    MCW_T dh = MCW_FN(mcw__rect_dh)(y0, y1, r0, r1, d2);
+    MCW_T hv = y1 <= 0 ? h1 - v * dh : h0 + u1 * dh;
+    MCW_T y = hv * MCW_SQRT(d2) / MCW_SQRT((v * m0 + u1 * m1) * (v * p0 + u1 * p1));
+    return y > y0 ? (y < y1 ? y : y1) : (y == y ? y0 : y);
+}
+
+/* Local coordinates of a world direction (rounded frame). */
+static inline MCW_VEC3 MCW_FN(mcw__rect_local)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_VEC3 w) {
+    return MCW_FN(mcw_make_vec3)(MCW_FN(mcw_dot)(w, r->ax), MCW_FN(mcw_dot)(w, r->ay),
+                                 MCW_FN(mcw_dot)(w, r->az));
+}
+
+/** Uniform direction in the solid angle of a rectangle (density per unit solid angle
+ *  1 / Omega, see mcw_square_to_spherical_rectangle_pdf), by the area-preserving map of
+ *  C. Urena, M. Fajardo, A. King, "An Area-Preserving Parametrization for Spherical
+ *  Rectangles", EGSR 2013: u.x sets the position along edge_x by the solid-angle cdf, u.y
+ *  the position along edge_y' given it; u = (0, 0) is the corner.  Computed without
+ *  cancellation for rectangles of any size and distance and viewpoints near the plane (see
+ *  the top of mcwarp/impl/rectangle.inl): the direction is within a few ulps of 1 of the
+ *  exact map's.  The rectangle must be prepared by mcw_spherical_rectangle_setup (a refused
+ *  one gives NaN).  u in [0, 1]^2, clamped to [0, 1 - ulp]; NaN propagates. */
+static inline MCW_VEC3 MCW_FN(mcw_square_to_spherical_rectangle)(MCW_VEC2 u,
+                                                                 MCW_FN(mcw_spherical_rectangle) rectangle) {
+    const MCW_FN(mcw_spherical_rectangle) *r = &rectangle;
+    MCW_T x = MCW_FN(mcw__rect_sample_x)(r, MCW_FN(mcw__clamp_open)(u.x));
+    MCW_T y = MCW_FN(mcw__rect_sample_y)(r, x, MCW_FN(mcw__clamp_open)(u.y));
+    MCW_T inv = 1 / MCW_SQRT(x * x + y * y + r->z0 * r->z0);
+    MCW_T lx = x * inv, ly = y * inv, lz = r->z0 * inv;
+    return MCW_FN(mcw_make_vec3)(lx * r->ax.x + ly * r->ay.x + lz * r->az.x,
+                                 lx * r->ax.y + ly * r->ay.y + lz * r->az.y,
+                                 lx * r->ax.z + ly * r->ay.z + lz * r->az.z);
+}
+
+/** Density of mcw_square_to_spherical_rectangle per unit solid angle: 1 / Omega for
+ *  directions w in the rectangle's cone widened by an angle of MCW_SUPPORT_SLACK (8 ulps of
+ *  1; a produced sample is within a few ulps of it, so every sample has pdf > 0), else 0:
+ *  the test is n.w >= -slack |w| for the unit inward normals n of the four edge planes.
+ *  Omega was computed by the setup (see the top of mcwarp/impl/rectangle.inl).  NaN for a
+ *  refused rectangle. */
+static inline MCW_T MCW_FN(mcw_square_to_spherical_rectangle_pdf)(MCW_VEC3 w,
+                                                                  MCW_FN(mcw_spherical_rectangle) rectangle) {
+    const MCW_FN(mcw_spherical_rectangle) *r = &rectangle;
+    MCW_VEC3 l = MCW_FN(mcw__rect_local)(r, w);
+    MCW_T len = MCW_SQRT(l.x * l.x + l.y * l.y + l.z * l.z);
+    MCW_T slack = -MCW_SUPPORT_SLACK * len;
+    int inside = len > 0 && r->cx0 * l.x - r->sx0 * l.z >= slack &&
+                 r->sx1 * l.z - r->cx1 * l.x >= slack && r->cy0 * l.y - r->sy0 * l.z >= slack &&
+                 r->sy1 * l.z - r->cy1 * l.y >= slack;
+    return inside ? r->pdf : (r->pdf == r->pdf ? MCW_R(0.0) : MCW_NAN);
+}
+
+/** Inverse of mcw_square_to_spherical_rectangle: u in [0, 1 - ulp]^2 from the point where w
+ *  meets the rectangle's plane (clamped to the rectangle; directions away from the plane go
+ *  to the nearest edge), u.x = Omega([x0, x] x Y) / Omega or 1 - Omega([x, x1] x Y) / Omega,
+ *  u.y = (h(y) - h0) / (h1 - h0), by the same stable formulas as the forward map.  Backward
+ *  stable: the exact inverse of a direction within a few ulps of 1 of w, so its error in u
+ *  is about eps / (the rectangle's angular size across w), e.g. 1e4 ulps for a unit square
+ *  1e4 away.  NaN for a refused rectangle. */
+static inline MCW_VEC2 MCW_FN(mcw_spherical_rectangle_to_square)(MCW_VEC3 w,
+                                                                 MCW_FN(mcw_spherical_rectangle) rectangle) {
+    const MCW_FN(mcw_spherical_rectangle) *r = &rectangle;
+    MCW_VEC3 l = MCW_FN(mcw__rect_local)(r, w);
+    MCW_T x, y, a, d2, r0, r1, ry, g, u0, u1;
+    if (l.z > 0) {
+        x = r->z0 * l.x / l.z;
+        y = r->z0 * l.y / l.z;
+    } else { /* parallel to the plane or away from it: towards the edge it points at */
+        x = l.x > 0 ? r->x1 : (l.x < 0 ? r->x0 : l.x + r->x0);
+        y = l.y > 0 ? r->y1 : (l.y < 0 ? r->y0 : l.y + r->y0);
+    }
+    x = x > r->x0 ? (x < r->x1 ? x : r->x1) : (x == x ? r->x0 : x);
+    y = y > r->y0 ? (y < r->y1 ? y : r->y1) : (y == y ? r->y0 : y);
+    a = MCW_FN(mcw__rect_strip)(r, r->x0, x);
+    u0 = a <= MCW_R(0.5) * r->solid_angle ? a / r->solid_angle
+                                          : 1 - MCW_FN(mcw__rect_strip)(r, x, r->x1) / r->solid_angle;
+    d2 = x * x + r->z0 * r->z0;
+    r0 = MCW_SQRT(d2 + r->y0 * r->y0);
+    r1 = MCW_SQRT(d2 + r->y1 * r->y1);
+    ry = MCW_SQRT(d2 + y * y);
+    g = MCW_FN(mcw__rect_dh)(r->y0, r->y1, r0, r1, d2);
+    a = MCW_FN(mcw__rect_dh)(r->y0, y, r0, ry, d2);
+    u1 = a <= MCW_R(0.5) * g ? a / g : 1 - MCW_FN(mcw__rect_dh)(y, r->y1, ry, r1, d2) / g;
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(u0), MCW_FN(mcw__clamp_open)(u1));
+}
+
+#undef MCW__RECT_FMA
+#undef MCW__RECT_FREXP
+#undef MCW__RECT_LDEXP
+#undef MCW__RECT_CONV
+#undef MCW__RECT_Z_MIN
+#undef MCW__RECT_TINY
