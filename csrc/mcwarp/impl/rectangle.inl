@@ -105,7 +105,7 @@ typedef struct MCW_FN(mcw_spherical_rectangle) {
     MCW_T pdf;                /* 1 / Omega */
     MCW_T g0, g1;             /* signed solid angles of [0, x0] x Y and [0, x1] x Y */
     MCW_T b0, b1, db;         /* y_j / sqrt(y_j^2 + z0^2) and b1 - b0 */
-    MCW_T dphi_turns;         /* (atan(x1 / z0) - atan(x0 / z0)) / (2 pi) */
+    MCW_T p0, pm, p1;         /* densities of x_u at x0, 0 and x1 (solid angle per length) */
     MCW_T cx0, sx0, cx1, sx1; /* inward normals of the edge planes x = x0, x = x1, y = y0, */
     MCW_T cy0, sy0, cy1, sy1; /* y = y1: (cx0, 0, -sx0), (-cx1, 0, sx1), (0, cy0, -sy0), ... */
 } MCW_FN(mcw_spherical_rectangle);
@@ -223,7 +223,8 @@ static inline void MCW_FN(mcw__rect_fill_nan)(MCW_FN(mcw_spherical_rectangle) *r
     MCW_VEC3 n = MCW_FN(mcw_make_vec3)(MCW_NAN, MCW_NAN, MCW_NAN);
     r->ax = r->ay = r->az = n;
     r->x0 = r->x1 = r->y0 = r->y1 = r->z0 = r->wx = r->wy = MCW_NAN;
-    r->solid_angle = r->pdf = r->g0 = r->g1 = r->b0 = r->b1 = r->db = r->dphi_turns = MCW_NAN;
+    r->solid_angle = r->pdf = r->g0 = r->g1 = r->b0 = r->b1 = r->db = MCW_NAN;
+    r->p0 = r->pm = r->p1 = MCW_NAN;
     r->cx0 = r->sx0 = r->cx1 = r->sx1 = r->cy0 = r->sy0 = r->cy1 = r->sy1 = MCW_NAN;
 }
 
@@ -233,6 +234,13 @@ static inline void MCW_FN(mcw__rect_edge_normal)(MCW_T e, MCW_T z, MCW_T *c, MCW
     MCW_T n = MCW_SQRT(z * z + e * e);
     *c = z / n;
     *s = e / n;
+}
+
+/* The density of x_u (solid angle per unit length of x) at x: z0 (h1 - h0) / (x^2 + z0^2). */
+static inline MCW_T MCW_FN(mcw__rect_density_x)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_T x) {
+    MCW_T d2 = x * x + r->z0 * r->z0;
+    return r->z0 * MCW_FN(mcw__rect_dh)(r->y0, r->y1, MCW_SQRT(d2 + r->y0 * r->y0),
+                                         MCW_SQRT(d2 + r->y1 * r->y1), d2) / d2;
 }
 
 /** Prepare the rectangle with the given corner and edges (relative to the viewpoint) for
@@ -332,7 +340,9 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
         r.b1 = r.y1 / q1;
         r.db = MCW_FN(mcw__rect_dh)(r.y0, r.y1, q0, q1, z0 * z0);
     }
-    r.dphi_turns = MCW_ATAN2(z0 * lx, z0 * z0 + r.x0 * r.x1) * MCW_INV_2PI;
+    r.p0 = MCW_FN(mcw__rect_density_x)(&r, r.x0);
+    r.pm = MCW_FN(mcw__rect_density_x)(&r, 0);
+    r.p1 = MCW_FN(mcw__rect_density_x)(&r, r.x1);
     MCW_FN(mcw__rect_edge_normal)(r.x0, z0, &r.cx0, &r.sx0);
     MCW_FN(mcw__rect_edge_normal)(r.x1, z0, &r.cx1, &r.sx1);
     MCW_FN(mcw__rect_edge_normal)(r.y0, z0, &r.cy0, &r.sy0);
@@ -359,6 +369,47 @@ static inline MCW_T MCW_FN(mcw__rect_strip)(const MCW_FN(mcw_spherical_rectangle
     return MCW_FN(mcw__rect_solid_angle)(a, b, b - a, r->y0, r->y1, r->wy, r->z0);
 }
 
+/* asinh(t) for any finite t (log1p form; log(2 |t|) beyond 2^20). */
+static inline MCW_T MCW_FN(mcw__rect_asinh)(MCW_T t) {
+    MCW_T a = MCW_FABS(t);
+    MCW_T s = a > MCW_R(0x1p20) ? MCW_LOG(a) + MCW_R(0.693147180559945309417)
+                                : MCW_LOG1P(a + a * a / (1 + MCW_SQRT(1 + a * a)));
+    return MCW_COPYSIGN(s, t);
+}
+
+/* The midpoint of [lo, hi] in the variable asinh(x / z): the geometric mean far from the
+ * foot of the viewpoint (|x| >> z, where the density falls as a power of |x|), the
+ * arithmetic one near it; the arithmetic one if that rounds to an end. */
+static inline MCW_T MCW_FN(mcw__rect_mid)(MCW_T lo, MCW_T hi, MCW_T z) {
+    MCW_T s = MCW_R(0.5) * (MCW_FN(mcw__rect_asinh)(lo / z) + MCW_FN(mcw__rect_asinh)(hi / z));
+    MCW_T m = z * MCW_R(0.5) * (MCW_EXPM1(s) - MCW_EXPM1(-s));
+    return m > lo && m < hi ? m : MCW_R(0.5) * (lo + hi);
+}
+
+/* Offset from the start of an interval of width w, mass m, whose cdf is modelled as the
+ * rational C(t) = m t / (t + k (1 - t)) (exact for a density ~ 1 / (x - c)^2, uniform when
+ * k = 1), k^2 the ratio of the densities at the end and the start, at the mass c0 <= m. */
+static inline MCW_T MCW_FN(mcw__rect_rational)(MCW_T w, MCW_T m, MCW_T c0, MCW_T p_start,
+                                               MCW_T p_end) {
+    MCW_T c = c0 / m, k = MCW_SQRT(p_end / p_start);
+    return w * (c * k / (1 - c + c * k));
+}
+
+/* The start of the x_u search away from the closed form's range: the rational model on the
+ * part of [x0, x1] on one side of 0 (where the density is monotone) holding the sample;
+ * mass is the solid angle from x0 (upper = 0) or from x1 (upper = 1). */
+static inline MCW_T MCW_FN(mcw__rect_guess)(const MCW_FN(mcw_spherical_rectangle) *r, int upper,
+                                            MCW_T mass) {
+    if (r->x0 >= 0 || r->x1 <= 0)
+        return upper ? r->x1 - MCW_FN(mcw__rect_rational)(r->wx, r->solid_angle, mass, r->p1, r->p0)
+                     : r->x0 + MCW_FN(mcw__rect_rational)(r->wx, r->solid_angle, mass, r->p0, r->p1);
+    if (upper)
+        return mass <= r->g1 ? r->x1 - MCW_FN(mcw__rect_rational)(r->x1, r->g1, mass, r->p1, r->pm)
+                             : -MCW_FN(mcw__rect_rational)(-r->x0, -r->g0, mass - r->g1, r->pm, r->p0);
+    return mass <= -r->g0 ? r->x0 + MCW_FN(mcw__rect_rational)(-r->x0, -r->g0, mass, r->p0, r->pm)
+                          : MCW_FN(mcw__rect_rational)(r->x1, r->g1, mass + r->g0, r->pm, r->p1);
+}
+
 /* x_u of the sample u0 in [0, 1 - ulp]: the root of the stable residual by Halley steps
  * from Urena's closed form (see the top of this file).  Result in [x0, x1]. */
 static inline MCW_T MCW_FN(mcw__rect_sample_x)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_T u0) {
@@ -366,26 +417,22 @@ static inline MCW_T MCW_FN(mcw__rect_sample_x)(const MCW_FN(mcw_spherical_rectan
     const int upper = u0 > MCW_R(0.5);
     const MCW_T rest = (1 - u0) * r->solid_angle; /* 1 - u0 is exact for u0 >= 1/2 */
     const MCW_T target = u0 * r->solid_angle;
-    MCW_T lo = r->x0, hi = r->x1, x, a, sh, ch, dn, sg;
-    int it;
-    if (!(target == target)) return target; /* NaN u0 or a refused rectangle */
+    const MCW_T mass = upper ? rest : target; /* the solid angle the residual compares */
+    MCW_T lo = r->x0, hi = r->x1, x, a, sh, ch, dn, sg, step_prev = 0;
+    int it, lo_open = 1, hi_open = 1;
+    if (!(target > 0)) return target == target ? r->x0 : target; /* u0 = 0; NaN */
     /* start: Urena's closed form, sin(phi) from A = signed solid angle of [0, x_u] x Y */
     a = upper ? r->g1 - rest : r->g0 + target;
     MCW_FN(mcw_sincos_turns)(a * MCW_INV_4PI, &sh, &ch);
     dn = r->db * r->db + 4 * r->b0 * r->b1 * sh * sh;
     sg = 2 * sh * ch / MCW_SQRT(dn);
-    if (dn > 0 && MCW_FABS(sg) <= MCW_R(0.99)) {
+    /* reliable unless sin(phi) is near 1 or A cancels (A = g +- m with m << |g|) */
+    if (dn > 0 && MCW_FABS(sg) <= 1 - 64 * MCW_EPS &&
+        mass >= 64 * MCW_EPS * MCW_FABS(upper ? r->g1 : r->g0)) {
         x = z * sg / MCW_SQRT((1 - sg) * (1 + sg));
-    } else { /* near the plane (x_u >> z0): linear in the edge plane's angle phi instead */
-        MCW_T sp, cp, den;
-        MCW_FN(mcw_sincos_turns)((upper ? 1 - u0 : u0) * r->dphi_turns, &sp, &cp);
-        if (upper) {
-            den = z * cp + r->x1 * sp;
-            x = den > 0 ? z * (r->x1 * cp - z * sp) / den : r->x0;
-        } else {
-            den = z * cp - r->x0 * sp;
-            x = den > 0 ? z * (r->x0 * cp + z * sp) / den : r->x1;
-        }
+    } else { /* x_u >> z0, where 1 - sin^2 phi cancels: a rational cdf matching the densities
+              * at the ends of the half (x < 0 or x > 0) the sample lies in */
+        x = MCW_FN(mcw__rect_guess)(r, upper, mass);
     }
     x = x > lo ? (x < hi ? x : hi) : lo; /* NaN goes to lo */
     for (it = 0; it < MCW__RECT_MAXIT; ++it) {
@@ -393,8 +440,8 @@ static inline MCW_T MCW_FN(mcw__rect_sample_x)(const MCW_FN(mcw_spherical_rectan
                         : MCW_FN(mcw__rect_strip)(r, r->x0, x) - target;
         MCW_T d2, r0, r1, g, gp, nu, kappa, xn;
         int converged;
-        if (f < 0) lo = x;
-        else if (f > 0) hi = x;
+        if (f < 0) lo = x, lo_open = 0;
+        else if (f > 0) hi = x, hi_open = 0;
         else break;
         /* f' = z g / d2 with g = h1 - h0; f'' / f' = g' / g - 2 x / d2 */
         d2 = x * x + z2;
@@ -405,11 +452,26 @@ static inline MCW_T MCW_FN(mcw__rect_sample_x)(const MCW_FN(mcw_spherical_rectan
         nu = f * d2 / (z * g);               /* -(Newton step) */
         kappa = gp / g - 2 * x / d2;         /* f'' / f' */
         xn = x - nu / (1 - MCW_R(0.5) * nu * kappa);
-        converged = MCW_FABS(xn - x) <= MCW__RECT_CONV * MCW_SQRT(d2);
-        if (!(xn >= lo && xn <= hi)) { /* outside the bracket (or NaN): bisect */
-            xn = MCW_R(0.5) * (lo + hi);
+        /* done after this step if it is below an ulp (error ~ step^3 / d^2) or f is at
+         * the rounding level of its terms */
+        converged = MCW_FABS(xn - x) <= MCW__RECT_CONV * MCW_SQRT(d2) ||
+                    MCW_FABS(f) <= 4 * MCW_EPS * mass;
+        if (!(xn >= lo && xn <= hi)) {
+            /* outside the bracket: to an end of [x0, x1] not yet evaluated (the root may be
+             * there, e.g. for u0 -> 0), else (or for NaN) bisect */
+            if (xn < lo && lo_open) xn = lo;
+            else if (xn > hi && hi_open) xn = hi;
+            else xn = MCW_FN(mcw__rect_mid)(lo, hi, z);
+            converged = 0;
+        } else if ((xn - x) * step_prev > 0 && MCW_FABS(xn - x) > MCW_FABS(step_prev) &&
+                   MCW_FABS(xn - x) < MCW_R(0.125) * (hi - lo)) {
+            /* creeping: growing steps, each a small part of the bracket (a start
+             * decades away from the root in a tail of the density): bisect */
+            xn = MCW_FN(mcw__rect_mid)(lo, hi, z);
             converged = 0;
         }
+        step_prev = xn - x;
+        converged |= xn == x;
         x = xn;
         if (converged) break;
     }
