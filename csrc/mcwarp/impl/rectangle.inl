@@ -101,6 +101,7 @@ typedef struct MCW_FN(mcw_spherical_rectangle) {
                                  and the plane's normal pointing from the viewpoint to it */
     MCW_T x0, x1, y0, y1, z0; /* the rectangle [x0, x1] x [y0, y1] at height z0 > 0 */
     MCW_T wx, wy;             /* its edge lengths |ex|, |ey'| (scaled) */
+    MCW_T x1_lo, y1_lo;       /* x0 + wx - x1 and y0 + wy - y1 (the rounding of x1, y1) */
     MCW_T solid_angle;        /* Omega, in steradians */
     MCW_T pdf;                /* 1 / Omega */
     MCW_T g0, g1;             /* signed solid angles of [0, x0] x Y and [0, x1] x Y */
@@ -207,13 +208,19 @@ static inline MCW_T MCW_FN(mcw__rect_solid_angle)(MCW_T x0, MCW_T x1, MCW_T wx, 
     return 2 * MCW_ATAN2(im, re);
 }
 
-/* h(yb) - h(ya) for h(y) = y / sqrt(d2 + y^2), ya <= yb, without cancellation: for ya, yb of
- * one sign d2 (yb - ya)(|ya| + |yb|) / (ra rb (|yb| ra + |ya| rb)), else the plain
- * difference (of opposite signs).  ra, rb are sqrt(d2 + y^2), given. */
-static inline MCW_T MCW_FN(mcw__rect_dh)(MCW_T ya, MCW_T yb, MCW_T ra, MCW_T rb, MCW_T d2) {
+/* h(yb) - h(ya) for h(y) = y / sqrt(d2 + y^2), ya <= yb, w = yb - ya (given accurately),
+ * without cancellation: for ya, yb of one sign d2 w (|ya| + |yb|) / (ra rb (|yb| ra + |ya| rb)),
+ * else the plain difference (of opposite signs).  ra, rb are sqrt(d2 + y^2), given. */
+static inline MCW_T MCW_FN(mcw__rect_dh)(MCW_T ya, MCW_T yb, MCW_T w, MCW_T ra, MCW_T rb, MCW_T d2) {
     MCW_T aa = MCW_FABS(ya), ab = MCW_FABS(yb);
-    return (ya >= 0 || yb <= 0) ? d2 * (yb - ya) * (aa + ab) / (ra * rb * (ab * ra + aa * rb))
+    return (ya >= 0 || yb <= 0) ? d2 * w * (aa + ab) / (ra * rb * (ab * ra + aa * rb))
                                 : yb / rb - ya / ra;
+}
+
+/* a b - c d to 1.5 ulps (Kahan's algorithm, by fused multiply-adds). */
+static inline MCW_T MCW_FN(mcw__rect_dop)(MCW_T a, MCW_T b, MCW_T c, MCW_T d) {
+    MCW_T cd = c * d;
+    return MCW__RECT_FMA(a, b, -cd) + MCW__RECT_FMA(-c, d, cd);
 }
 
 /* ------------------------------------------------------------------ preparation */
@@ -222,7 +229,7 @@ static inline MCW_T MCW_FN(mcw__rect_dh)(MCW_T ya, MCW_T yb, MCW_T ra, MCW_T rb,
 static inline void MCW_FN(mcw__rect_fill_nan)(MCW_FN(mcw_spherical_rectangle) *r) {
     MCW_VEC3 n = MCW_FN(mcw_make_vec3)(MCW_NAN, MCW_NAN, MCW_NAN);
     r->ax = r->ay = r->az = n;
-    r->x0 = r->x1 = r->y0 = r->y1 = r->z0 = r->wx = r->wy = MCW_NAN;
+    r->x0 = r->x1 = r->y0 = r->y1 = r->z0 = r->wx = r->wy = r->x1_lo = r->y1_lo = MCW_NAN;
     r->solid_angle = r->pdf = r->g0 = r->g1 = r->b0 = r->b1 = r->db = MCW_NAN;
     r->p0 = r->pm = r->p1 = MCW_NAN;
     r->cx0 = r->sx0 = r->cx1 = r->sx1 = r->cy0 = r->sy0 = r->cy1 = r->sy1 = MCW_NAN;
@@ -239,7 +246,7 @@ static inline void MCW_FN(mcw__rect_edge_normal)(MCW_T e, MCW_T z, MCW_T *c, MCW
 /* The density of x_u (solid angle per unit length of x) at x: z0 (h1 - h0) / (x^2 + z0^2). */
 static inline MCW_T MCW_FN(mcw__rect_density_x)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_T x) {
     MCW_T d2 = x * x + r->z0 * r->z0;
-    return r->z0 * MCW_FN(mcw__rect_dh)(r->y0, r->y1, MCW_SQRT(d2 + r->y0 * r->y0),
+    return r->z0 * MCW_FN(mcw__rect_dh)(r->y0, r->y1, r->wy, MCW_SQRT(d2 + r->y0 * r->y0),
                                          MCW_SQRT(d2 + r->y1 * r->y1), d2) / d2;
 }
 
@@ -323,8 +330,8 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
                                  (ey.z - c * ex.z) / wy);
     nn = h > 0 ? nn : -nn;
     r.az = MCW_FN(mcw_make_vec3)(nh.x / nn, nh.y / nn, nh.z / nn);
-    r.x0 = x0, r.x1 = x0 + lx, r.wx = lx;
-    r.y0 = y0, r.y1 = y0 + wy, r.wy = wy;
+    r.x0 = x0, r.x1 = MCW_FN(mcw__rect_two_sum)(x0, lx, &r.x1_lo), r.wx = lx;
+    r.y0 = y0, r.y1 = MCW_FN(mcw__rect_two_sum)(y0, wy, &r.y1_lo), r.wy = wy;
     r.z0 = z0;
     r.solid_angle = MCW_FN(mcw__rect_solid_angle)(r.x0, r.x1, r.wx, r.y0, r.y1, r.wy, z0);
     r.pdf = 1 / r.solid_angle;
@@ -338,7 +345,7 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
         MCW_T q0 = MCW_SQRT(r.y0 * r.y0 + z0 * z0), q1 = MCW_SQRT(r.y1 * r.y1 + z0 * z0);
         r.b0 = r.y0 / q0;
         r.b1 = r.y1 / q1;
-        r.db = MCW_FN(mcw__rect_dh)(r.y0, r.y1, q0, q1, z0 * z0);
+        r.db = MCW_FN(mcw__rect_dh)(r.y0, r.y1, wy, q0, q1, z0 * z0);
     }
     r.p0 = MCW_FN(mcw__rect_density_x)(&r, r.x0);
     r.pm = MCW_FN(mcw__rect_density_x)(&r, 0);
@@ -363,10 +370,10 @@ static inline int MCW_FN(mcw__param_rectangle)(const MCW_T *in, MCW_FN(mcw_spher
 
 /* ------------------------------------------------------------------ the map */
 
-/* Solid angle of [a, b] x [y0, y1] for x0 <= a <= b <= x1 (width b - a rounded once). */
+/* Solid angle of [a, b] x [y0, y1] for x0 <= a <= b <= x1, of width w = b - a. */
 static inline MCW_T MCW_FN(mcw__rect_strip)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_T a,
-                                            MCW_T b) {
-    return MCW_FN(mcw__rect_solid_angle)(a, b, b - a, r->y0, r->y1, r->wy, r->z0);
+                                            MCW_T b, MCW_T w) {
+    return MCW_FN(mcw__rect_solid_angle)(a, b, w, r->y0, r->y1, r->wy, r->z0);
 }
 
 /* asinh(t) for any finite t (log1p form; log(2 |t|) beyond 2^20). */
@@ -436,8 +443,8 @@ static inline MCW_T MCW_FN(mcw__rect_sample_x)(const MCW_FN(mcw_spherical_rectan
     }
     x = x > lo ? (x < hi ? x : hi) : lo; /* NaN goes to lo */
     for (it = 0; it < MCW__RECT_MAXIT; ++it) {
-        MCW_T f = upper ? rest - MCW_FN(mcw__rect_strip)(r, x, r->x1)
-                        : MCW_FN(mcw__rect_strip)(r, r->x0, x) - target;
+        MCW_T f = upper ? rest - MCW_FN(mcw__rect_strip)(r, x, r->x1, r->x1 - x)
+                        : MCW_FN(mcw__rect_strip)(r, r->x0, x, x - r->x0) - target;
         MCW_T d2, r0, r1, g, gp, nu, kappa, xn;
         int converged;
         if (f < 0) lo = x, lo_open = 0;
@@ -447,7 +454,7 @@ static inline MCW_T MCW_FN(mcw__rect_sample_x)(const MCW_FN(mcw_spherical_rectan
         d2 = x * x + z2;
         r0 = MCW_SQRT(d2 + y0 * y0);
         r1 = MCW_SQRT(d2 + y1 * y1);
-        g = MCW_FN(mcw__rect_dh)(y0, y1, r0, r1, d2);
+        g = MCW_FN(mcw__rect_dh)(y0, y1, r->wy, r0, r1, d2);
         gp = -x * (y1 / (r1 * r1 * r1) - y0 / (r0 * r0 * r0));
         nu = f * d2 / (z * g);               /* -(Newton step) */
         kappa = gp / g - 2 * x / d2;         /* f'' / f' */
@@ -491,7 +498,7 @@ static inline MCW_T MCW_FN(mcw__rect_sample_y)(const MCW_FN(mcw_spherical_rectan
     MCW_T p0 = y0 < 0 ? d2 / (r0 * (r0 - y0)) : 1 + h0;
     MCW_T m1 = y1 > 0 ? d2 / (r1 * (r1 + y1)) : 1 - h1;
     MCW_T p1 = y1 < 0 ? d2 / (r1 * (r1 - y1)) : 1 + h1;
-    MCW_T dh = MCW_FN(mcw__rect_dh)(y0, y1, r0, r1, d2);
+    MCW_T dh = MCW_FN(mcw__rect_dh)(y0, y1, r->wy, r0, r1, d2);
     MCW_T hv = y1 <= 0 ? h1 - v * dh : h0 + u1 * dh;
     MCW_T y = hv * MCW_SQRT(d2) / MCW_SQRT((v * m0 + u1 * m1) * (v * p0 + u1 * p1));
     return y > y0 ? (y < y1 ? y : y1) : (y == y ? y0 : y);
@@ -553,26 +560,37 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_rectangle_to_square)(MCW_VEC3 w,
                                                                  MCW_FN(mcw_spherical_rectangle) rectangle) {
     const MCW_FN(mcw_spherical_rectangle) *r = &rectangle;
     MCW_VEC3 l = MCW_FN(mcw__rect_local)(r, w);
-    MCW_T x, y, a, d2, r0, r1, ry, g, u0, u1;
+    MCW_T x, y, dx0, dx1, dy0, dy1, a, d2, r0, r1, ry, g, u0, u1;
+    /* the hit point, accurate relative to its size (near the foot of the viewpoint), and its
+     * offsets from the edges, accurate relative to theirs: (z0 l.x - x0 l.z) / l.z, ... */
     if (l.z > 0) {
         x = r->z0 * l.x / l.z;
         y = r->z0 * l.y / l.z;
-    } else { /* parallel to the plane or away from it: towards the edge it points at */
-        x = l.x > 0 ? r->x1 : (l.x < 0 ? r->x0 : l.x + r->x0);
-        y = l.y > 0 ? r->y1 : (l.y < 0 ? r->y0 : l.y + r->y0);
+        dx0 = MCW_FN(mcw__rect_dop)(r->z0, l.x, r->x0, l.z) / l.z;
+        dx1 = (MCW_FN(mcw__rect_dop)(r->x1, l.z, r->z0, l.x) + r->x1_lo * l.z) / l.z;
+        dy0 = MCW_FN(mcw__rect_dop)(r->z0, l.y, r->y0, l.z) / l.z;
+        dy1 = (MCW_FN(mcw__rect_dop)(r->y1, l.z, r->z0, l.y) + r->y1_lo * l.z) / l.z;
+    } else { /* parallel to the plane or away from it: the edge it points at */
+        dx0 = l.x > 0 ? r->wx : 0, dx1 = l.x > 0 ? 0 : r->wx, x = l.x > 0 ? r->x1 : r->x0;
+        dy0 = l.y > 0 ? r->wy : 0, dy1 = l.y > 0 ? 0 : r->wy, y = l.y > 0 ? r->y1 : r->y0;
     }
-    x = x > r->x0 ? (x < r->x1 ? x : r->x1) : (x == x ? r->x0 : x);
-    y = y > r->y0 ? (y < r->y1 ? y : r->y1) : (y == y ? r->y0 : y);
-    a = MCW_FN(mcw__rect_strip)(r, r->x0, x);
-    u0 = a <= MCW_R(0.5) * r->solid_angle ? a / r->solid_angle
-                                          : 1 - MCW_FN(mcw__rect_strip)(r, x, r->x1) / r->solid_angle;
+    /* clamped to the rectangle */
+    if (!(dx0 > 0)) x = r->x0, dx0 = 0, dx1 = r->wx;
+    if (!(dx1 > 0)) x = r->x1, dx1 = 0, dx0 = r->wx;
+    if (!(dy0 > 0)) y = r->y0, dy0 = 0, dy1 = r->wy;
+    if (!(dy1 > 0)) y = r->y1, dy1 = 0, dy0 = r->wy;
+    a = MCW_FN(mcw__rect_strip)(r, r->x0, x, dx0);
+    u0 = a <= MCW_R(0.5) * r->solid_angle
+             ? a / r->solid_angle
+             : 1 - MCW_FN(mcw__rect_strip)(r, x, r->x1, dx1) / r->solid_angle;
     d2 = x * x + r->z0 * r->z0;
     r0 = MCW_SQRT(d2 + r->y0 * r->y0);
     r1 = MCW_SQRT(d2 + r->y1 * r->y1);
     ry = MCW_SQRT(d2 + y * y);
-    g = MCW_FN(mcw__rect_dh)(r->y0, r->y1, r0, r1, d2);
-    a = MCW_FN(mcw__rect_dh)(r->y0, y, r0, ry, d2);
-    u1 = a <= MCW_R(0.5) * g ? a / g : 1 - MCW_FN(mcw__rect_dh)(y, r->y1, ry, r1, d2) / g;
+    g = MCW_FN(mcw__rect_dh)(r->y0, r->y1, r->wy, r0, r1, d2);
+    a = MCW_FN(mcw__rect_dh)(r->y0, y, dy0, r0, ry, d2);
+    u1 = a <= MCW_R(0.5) * g ? a / g : 1 - MCW_FN(mcw__rect_dh)(y, r->y1, dy1, ry, r1, d2) / g;
+    u0 = w.x == w.x && w.y == w.y && w.z == w.z ? u0 : MCW_NAN; /* NaN propagates */
     return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(u0), MCW_FN(mcw__clamp_open)(u1));
 }
 
