@@ -190,7 +190,8 @@ static inline int MCW_FN(mcw__rect_split)(MCW_T lo, MCW_T hi, MCW_T w, MCW_T *p)
 
 /* Solid angle of the rectangle [x0, x1] x [y0, y1] at height z > 0 seen from the origin
  * (widths wx = x1 - x0, wy = y1 - y0 given accurately): the product of the quadrant
- * factors, one atan2.  The half-angles sum to at most pi.  0 for an empty rectangle. */
+ * factors, one atan2.  The half-angles sum to at most pi (the result to at most 2 pi).
+ * 0 for an empty rectangle. */
 static inline MCW_T MCW_FN(mcw__rect_solid_angle)(MCW_T x0, MCW_T x1, MCW_T wx, MCW_T y0,
                                                   MCW_T y1, MCW_T wy, MCW_T z) {
     MCW_T px[6], py[6], re = 1, im = 0;
@@ -205,7 +206,9 @@ static inline MCW_T MCW_FN(mcw__rect_solid_angle)(MCW_T x0, MCW_T x1, MCW_T wx, 
             im = re * qi + im * qr;
             re = r;
         }
-    return 2 * MCW_ATAN2(im, re);
+    /* arg in [0, pi]; past pi/2 measured from pi/2, away from atan2's cut at pi (a total
+     * near 2 pi, im rounded below 0, must not become -2 pi) */
+    return re >= 0 ? 2 * MCW_ATAN2(im, re) : MCW_PI + 2 * MCW_ATAN2(-re, im > 0 ? im : MCW_R(0.0));
 }
 
 /* h(yb) - h(ya) for h(y) = y / sqrt(d2 + y^2), ya <= yb, w = yb - ya (given accurately),
