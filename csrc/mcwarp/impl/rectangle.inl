@@ -79,14 +79,14 @@
 #define MCW__RECT_LDEXP ldexpf
 #define MCW__RECT_CONV 0x1p-14f      /* Halley: stop when the step is below this of d */
 #define MCW__RECT_Z_MIN 0x1p-55f     /* smallest height z0 (coordinates scaled to <= 1) */
-#define MCW__RECT_TINY 0x1p-126f     /* smallest normal number */
+#define MCW__RECT_OMEGA_MIN 0x1p-100f /* smallest solid angle: 2^23 ulps above underflow */
 #else
 #define MCW__RECT_FMA fma
 #define MCW__RECT_FREXP frexp
 #define MCW__RECT_LDEXP ldexp
 #define MCW__RECT_CONV 0x1p-28
 #define MCW__RECT_Z_MIN 0x1p-503
-#define MCW__RECT_TINY 0x1p-1022
+#define MCW__RECT_OMEGA_MIN 0x1p-967
 #endif
 #ifndef MCW__RECT_MAXIT
 #define MCW__RECT_MAXIT 24 /* residual evaluations per sample, at most */
@@ -101,7 +101,6 @@ typedef struct MCW_FN(mcw_spherical_rectangle) {
                                  and the plane's normal pointing from the viewpoint to it */
     MCW_T x0, x1, y0, y1, z0; /* the rectangle [x0, x1] x [y0, y1] at height z0 > 0 */
     MCW_T wx, wy;             /* its edge lengths |ex|, |ey'| (scaled) */
-    MCW_T x1_lo, y1_lo;       /* x0 + wx - x1 and y0 + wy - y1 (the rounding of x1, y1) */
     MCW_T solid_angle;        /* Omega, in steradians */
     MCW_T pdf;                /* 1 / Omega */
     MCW_T g0, g1;             /* signed solid angles of [0, x0] x Y and [0, x1] x Y */
@@ -158,16 +157,15 @@ static inline void MCW_FN(mcw__rect_dot_terms)(MCW_VEC3 a, MCW_VEC3 b, MCW_T sca
  * non-negative terms.  Each O/2 <= pi/4, so t1 t2 <= tan^2(pi/8) and 1 - t1 t2 >= 0.82. */
 static inline void MCW_FN(mcw__rect_quadrant)(MCW_T a0, MCW_T a1, MCW_T wa, MCW_T b0, MCW_T b1,
                                               MCW_T wb, MCW_T z, MCW_T *re, MCW_T *im) {
-    MCW_T z2 = z * z;
-    MCW_T r00 = MCW_SQRT(a0 * a0 + b0 * b0 + z2), r10 = MCW_SQRT(a1 * a1 + b0 * b0 + z2);
-    MCW_T r11 = MCW_SQRT(a1 * a1 + b1 * b1 + z2), r01 = MCW_SQRT(a0 * a0 + b1 * b1 + z2);
-    MCW_T aa = a0 * a1 + z2;
-    MCW_T d1 = r00 * r10 * r11 + (aa + b0 * b0) * r11 + (aa + b0 * b1) * r10 +
-               (a1 * a1 + b0 * b1 + z2) * r00;
-    MCW_T d2 = r00 * r11 * r01 + (aa + b0 * b1) * r01 + (a0 * a0 + b0 * b1 + z2) * r11 +
-               (aa + b1 * b1) * r00;
-    MCW_T t = z * wa * wb;
-    MCW_T t1 = t / d1, t2 = t / d2;
+    /* all in ratios of lengths (no product of three lengths, which could underflow) */
+    MCW_T z2 = z * z, aa = a0 * a1 + z2;
+    MCW_T i00 = 1 / MCW_SQRT(a0 * a0 + b0 * b0 + z2), i10 = 1 / MCW_SQRT(a1 * a1 + b0 * b0 + z2);
+    MCW_T i11 = 1 / MCW_SQRT(a1 * a1 + b1 * b1 + z2), i01 = 1 / MCW_SQRT(a0 * a0 + b1 * b1 + z2);
+    MCW_T c_00_11 = (aa + b0 * b1) * i00 * i11; /* cosines between corner directions */
+    MCW_T d1 = 1 + (aa + b0 * b0) * i00 * i10 + c_00_11 + (a1 * a1 + b0 * b1 + z2) * i10 * i11;
+    MCW_T d2 = 1 + c_00_11 + (a0 * a0 + b0 * b1 + z2) * i00 * i01 + (aa + b1 * b1) * i11 * i01;
+    MCW_T zr = z * i00;
+    MCW_T t1 = zr * (wa * i10) * (wb * i11) / d1, t2 = zr * (wa * i11) * (wb * i01) / d2;
     *re = 1 - t1 * t2;
     *im = t1 + t2;
 }
@@ -216,7 +214,7 @@ static inline MCW_T MCW_FN(mcw__rect_solid_angle)(MCW_T x0, MCW_T x1, MCW_T wx, 
  * else the plain difference (of opposite signs).  ra, rb are sqrt(d2 + y^2), given. */
 static inline MCW_T MCW_FN(mcw__rect_dh)(MCW_T ya, MCW_T yb, MCW_T w, MCW_T ra, MCW_T rb, MCW_T d2) {
     MCW_T aa = MCW_FABS(ya), ab = MCW_FABS(yb);
-    return (ya >= 0 || yb <= 0) ? d2 * w * (aa + ab) / (ra * rb * (ab * ra + aa * rb))
+    return (ya >= 0 || yb <= 0) ? d2 / (ra * rb) * (w / (ab * ra + aa * rb)) * (aa + ab)
                                 : yb / rb - ya / ra;
 }
 
@@ -232,7 +230,7 @@ static inline MCW_T MCW_FN(mcw__rect_dop)(MCW_T a, MCW_T b, MCW_T c, MCW_T d) {
 static inline void MCW_FN(mcw__rect_fill_nan)(MCW_FN(mcw_spherical_rectangle) *r) {
     MCW_VEC3 n = MCW_FN(mcw_make_vec3)(MCW_NAN, MCW_NAN, MCW_NAN);
     r->ax = r->ay = r->az = n;
-    r->x0 = r->x1 = r->y0 = r->y1 = r->z0 = r->wx = r->wy = r->x1_lo = r->y1_lo = MCW_NAN;
+    r->x0 = r->x1 = r->y0 = r->y1 = r->z0 = r->wx = r->wy = MCW_NAN;
     r->solid_angle = r->pdf = r->g0 = r->g1 = r->b0 = r->b1 = r->db = MCW_NAN;
     r->p0 = r->pm = r->p1 = MCW_NAN;
     r->cx0 = r->sx0 = r->cx1 = r->sx1 = r->cy0 = r->sy0 = r->cy1 = r->sy1 = MCW_NAN;
@@ -253,6 +251,18 @@ static inline MCW_T MCW_FN(mcw__rect_density_x)(const MCW_FN(mcw_spherical_recta
                                          MCW_SQRT(d2 + r->y1 * r->y1), d2) / d2;
 }
 
+/* Scale v by a power of two (exact) to a largest coordinate in [0.5, 1); *k receives the
+ * exponent that undoes it (v_original = v 2^k).  0 for a zero vector. */
+static inline int MCW_FN(mcw__rect_unit_scale)(MCW_VEC3 *v, int *k) {
+    MCW_T m = MCW_FABS(v->x);
+    m = MCW_FABS(v->y) > m ? MCW_FABS(v->y) : m;
+    m = MCW_FABS(v->z) > m ? MCW_FABS(v->z) : m;
+    if (!(m > 0)) return 0;
+    (void)MCW__RECT_FREXP(m, k);
+    v->x = MCW__RECT_LDEXP(v->x, -*k), v->y = MCW__RECT_LDEXP(v->y, -*k), v->z = MCW__RECT_LDEXP(v->z, -*k);
+    return 1;
+}
+
 /** Prepare the rectangle with the given corner and edges (relative to the viewpoint) for
  *  sampling: the local frame, the local coordinates computed exactly to a few ulps by
  *  error-free transformations, the solid angle and the constants of the map (see the top of
@@ -268,9 +278,9 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
                                                         MCW_FN(mcw_spherical_rectangle) *out) {
     const int refused = MCW_ERR_PARAM - MCW__PID_rectangle;
     MCW_FN(mcw_spherical_rectangle) r;
-    MCW_T v[9], m = 0, scale, t[24], c, exx, eyy, exy, lx, wy, nn, h, x0, y0, z0, e[4];
+    MCW_T v[9], m = 0, scale, t[24], c, exx, eyy, exy, lx, wy, nn, h, x0, x1, y0, y1, z0, e[4];
     MCW_VEC3 s, ex, ey, nh;
-    int i, n, k, expo;
+    int i, n, k, expo, kx, ky;
     if (!out) return refused;
     MCW_FN(mcw__rect_fill_nan)(out);
     v[0] = corner.x, v[1] = corner.y, v[2] = corner.z;
@@ -289,9 +299,12 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
     ex = MCW_FN(mcw_make_vec3)(v[3], v[4], v[5]);
     ey = MCW_FN(mcw_make_vec3)(v[6], v[7], v[8]);
 
+    /* the edges scaled on their own (by powers of two) to a largest coordinate in [0.5, 1):
+     * their products, and the error terms of the expansions, stay normal numbers */
+    if (!(MCW_FN(mcw__rect_unit_scale)(&ex, &kx) && MCW_FN(mcw__rect_unit_scale)(&ey, &ky)))
+        return refused;
     exx = MCW_FN(mcw_dot)(ex, ex);
     eyy = MCW_FN(mcw_dot)(ey, ey);
-    if (!(exx > 0 && eyy > 0)) return refused;
     n = 0;
     MCW_FN(mcw__rect_dot_terms)(ex, ey, MCW_R(1.0), t, &n);
     exy = MCW_FN(mcw__rect_sum3)(t, n);
@@ -303,13 +316,13 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
     /* N = ex x ey, each component an exact four-term expansion; h = s.N from 24 terms */
     n = 0;
     {
-        const MCW_T *a = &v[3], *b = &v[6];
+        const MCW_T a[3] = {ex.x, ex.y, ex.z}, b[3] = {ey.x, ey.y, ey.z}, sv[3] = {s.x, s.y, s.z};
         MCW_T comp[3];
         for (i = 0; i < 3; ++i) {
             int j = (i + 1) % 3, l = (i + 2) % 3;
             e[0] = MCW_FN(mcw__rect_two_prod)(a[j], b[l], &e[1]);
             e[2] = MCW_FN(mcw__rect_two_prod)(-a[l], b[j], &e[3]);
-            for (k = 0; k < 4; ++k) t[n + 2 * k] = MCW_FN(mcw__rect_two_prod)(v[i], e[k], &t[n + 2 * k + 1]);
+            for (k = 0; k < 4; ++k) t[n + 2 * k] = MCW_FN(mcw__rect_two_prod)(sv[i], e[k], &t[n + 2 * k + 1]);
             n += 8;
             comp[i] = MCW_FN(mcw__rect_sum3)(e, 4);
         }
@@ -326,19 +339,36 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
     MCW_FN(mcw__rect_dot_terms)(s, ey, MCW_R(1.0), t, &n);
     MCW_FN(mcw__rect_dot_terms)(s, ex, -c, t, &n);
     y0 = MCW_FN(mcw__rect_sum3)(t, n) / wy;
-    if (!(nn > 0 && z0 >= MCW__RECT_Z_MIN && isfinite(x0) && isfinite(y0))) return refused;
+    /* x1 = (s + ex).ex / |ex| and y1 = (s + ey').ey' / |ey'| from the exact terms too (not
+     * x0 + |ex|, whose rounding, eps |x0|, is large next to a small x1) */
+    n = 0;
+    MCW_FN(mcw__rect_dot_terms)(s, ex, MCW_R(1.0), t, &n);
+    MCW_FN(mcw__rect_dot_terms)(ex, ex, MCW__RECT_LDEXP(MCW_R(1.0), kx), t, &n);
+    x1 = MCW_FN(mcw__rect_sum3)(t, n) / lx;
+    n = 0;
+    MCW_FN(mcw__rect_dot_terms)(s, ey, MCW_R(1.0), t, &n);
+    MCW_FN(mcw__rect_dot_terms)(s, ex, -c, t, &n);
+    MCW_FN(mcw__rect_dot_terms)(ey, ey, MCW__RECT_LDEXP(MCW_R(1.0), ky), t, &n);
+    MCW_FN(mcw__rect_dot_terms)(ex, ey, -c * MCW__RECT_LDEXP(MCW_R(1.0), ky), t, &n);
+    y1 = MCW_FN(mcw__rect_sum3)(t, n) / wy;
 
     r.ax = MCW_FN(mcw_make_vec3)(ex.x / lx, ex.y / lx, ex.z / lx);
     r.ay = MCW_FN(mcw_make_vec3)((ey.x - c * ex.x) / wy, (ey.y - c * ex.y) / wy,
                                  (ey.z - c * ex.z) / wy);
     nn = h > 0 ? nn : -nn;
     r.az = MCW_FN(mcw_make_vec3)(nh.x / nn, nh.y / nn, nh.z / nn);
-    r.x0 = x0, r.x1 = MCW_FN(mcw__rect_two_sum)(x0, lx, &r.x1_lo), r.wx = lx;
-    r.y0 = y0, r.y1 = MCW_FN(mcw__rect_two_sum)(y0, wy, &r.y1_lo), r.wy = wy;
+    /* the edge lengths back in the common scale */
+    lx = MCW__RECT_LDEXP(lx, kx);
+    wy = MCW__RECT_LDEXP(wy, ky);
+    if (!(z0 >= MCW__RECT_Z_MIN && lx >= MCW__RECT_Z_MIN && wy >= MCW__RECT_Z_MIN &&
+          isfinite(x0) && isfinite(y0) && isfinite(x1) && isfinite(y1)))
+        return refused;
+    r.x0 = x0, r.x1 = x1, r.wx = lx;
+    r.y0 = y0, r.y1 = y1, r.wy = wy;
     r.z0 = z0;
     r.solid_angle = MCW_FN(mcw__rect_solid_angle)(r.x0, r.x1, r.wx, r.y0, r.y1, r.wy, z0);
     r.pdf = 1 / r.solid_angle;
-    if (!(r.solid_angle >= MCW__RECT_TINY && isfinite(r.pdf))) return refused;
+    if (!(r.solid_angle >= MCW__RECT_OMEGA_MIN && isfinite(r.pdf))) return refused;
     /* constants of the sampling map */
     r.g0 = x0 >= 0 ? MCW_FN(mcw__rect_solid_angle)(0, x0, x0, r.y0, r.y1, wy, z0)
                    : -MCW_FN(mcw__rect_solid_angle)(x0, 0, -x0, r.y0, r.y1, wy, z0);
@@ -401,7 +431,7 @@ static inline MCW_T MCW_FN(mcw__rect_mid)(MCW_T lo, MCW_T hi, MCW_T z) {
  * k = 1), k^2 the ratio of the densities at the end and the start, at the mass c0 <= m. */
 static inline MCW_T MCW_FN(mcw__rect_rational)(MCW_T w, MCW_T m, MCW_T c0, MCW_T p_start,
                                                MCW_T p_end) {
-    MCW_T c = c0 / m, k = MCW_SQRT(p_end / p_start);
+    MCW_T c = c0 / m, k = MCW_SQRT(p_end) / MCW_SQRT(p_start);
     return w * (c * k / (1 - c + c * k));
 }
 
@@ -458,8 +488,10 @@ static inline MCW_T MCW_FN(mcw__rect_sample_x)(const MCW_FN(mcw_spherical_rectan
         r0 = MCW_SQRT(d2 + y0 * y0);
         r1 = MCW_SQRT(d2 + y1 * y1);
         g = MCW_FN(mcw__rect_dh)(y0, y1, r->wy, r0, r1, d2);
-        gp = -x * (y1 / (r1 * r1 * r1) - y0 / (r0 * r0 * r0));
-        nu = f * d2 / (z * g);               /* -(Newton step) */
+        /* g' = -x (y1 / r1^3 - y0 / r0^3), the difference written without cancellation:
+         * y1 / r1^3 - y0 / r0^3 = g / r1^2 - h0 wy (y0 + y1) / (r0^2 r1^2) */
+        gp = -x * (g / (r1 * r1) - (y0 / r0) * (r->wy / (r0 * r0)) * ((y0 + y1) / (r1 * r1)));
+        nu = f / (z * g) * d2;               /* -(Newton step) */
         kappa = gp / g - 2 * x / d2;         /* f'' / f' */
         xn = x - nu / (1 - MCW_R(0.5) * nu * kappa);
         /* done after this step if it is below an ulp (error ~ step^3 / d^2) or f is at
@@ -570,9 +602,9 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_rectangle_to_square)(MCW_VEC3 w,
         x = r->z0 * l.x / l.z;
         y = r->z0 * l.y / l.z;
         dx0 = MCW_FN(mcw__rect_dop)(r->z0, l.x, r->x0, l.z) / l.z;
-        dx1 = (MCW_FN(mcw__rect_dop)(r->x1, l.z, r->z0, l.x) + r->x1_lo * l.z) / l.z;
+        dx1 = MCW_FN(mcw__rect_dop)(r->x1, l.z, r->z0, l.x) / l.z;
         dy0 = MCW_FN(mcw__rect_dop)(r->z0, l.y, r->y0, l.z) / l.z;
-        dy1 = (MCW_FN(mcw__rect_dop)(r->y1, l.z, r->z0, l.y) + r->y1_lo * l.z) / l.z;
+        dy1 = MCW_FN(mcw__rect_dop)(r->y1, l.z, r->z0, l.y) / l.z;
     } else { /* parallel to the plane or away from it: the edge it points at */
         dx0 = l.x > 0 ? r->wx : 0, dx1 = l.x > 0 ? 0 : r->wx, x = l.x > 0 ? r->x1 : r->x0;
         dy0 = l.y > 0 ? r->wy : 0, dy1 = l.y > 0 ? 0 : r->wy, y = l.y > 0 ? r->y1 : r->y0;
@@ -602,4 +634,4 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_rectangle_to_square)(MCW_VEC3 w,
 #undef MCW__RECT_LDEXP
 #undef MCW__RECT_CONV
 #undef MCW__RECT_Z_MIN
-#undef MCW__RECT_TINY
+#undef MCW__RECT_OMEGA_MIN
