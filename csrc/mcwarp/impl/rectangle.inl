@@ -80,6 +80,7 @@
 #define MCW__RECT_CONV 0x1p-14f      /* Halley: stop when the step is below this of d */
 #define MCW__RECT_Z_MIN 0x1p-55f     /* smallest height z0 (coordinates scaled to <= 1) */
 #define MCW__RECT_OMEGA_MIN 0x1p-100f /* smallest solid angle: 2^23 ulps above underflow */
+#define MCW__RECT_FLOOR 0x1p-60f
 #else
 #define MCW__RECT_FMA fma
 #define MCW__RECT_FREXP frexp
@@ -87,6 +88,7 @@
 #define MCW__RECT_CONV 0x1p-28
 #define MCW__RECT_Z_MIN 0x1p-503
 #define MCW__RECT_OMEGA_MIN 0x1p-967
+#define MCW__RECT_FLOOR 0x1p-510
 #endif
 #ifndef MCW__RECT_MAXIT
 #define MCW__RECT_MAXIT 24 /* residual evaluations per sample, at most */
@@ -149,6 +151,13 @@ static inline void MCW_FN(mcw__rect_dot_terms)(MCW_VEC3 a, MCW_VEC3 b, MCW_T sca
 
 /* ------------------------------------------------------------------ solid angles */
 
+/* max(t, 2^-60) (float64: 2^-510) for t >= 0: in a product of two small factors that only
+ * corrects a term near 1, so that it never forms a subnormal number (a hundred times slower
+ * on x86) -- the change, below 2^-120 absolute, is invisible in the sum. */
+static inline MCW_T MCW_FN(mcw__rect_floor)(MCW_T t) {
+    return t > MCW__RECT_FLOOR ? t : MCW__RECT_FLOOR;
+}
+
 /* The complex factor (1 - t1 t2) + i (t1 + t2) whose argument is half the solid angle of
  * the rectangle [a0, a1] x [b0, b1] at height z > 0, for 0 <= a0 <= a1, 0 <= b0 <= b1 (one
  * quadrant about the foot of the viewpoint), with its widths wa = a1 - a0, wb = b1 - b0
@@ -166,7 +175,7 @@ static inline void MCW_FN(mcw__rect_quadrant)(MCW_T a0, MCW_T a1, MCW_T wa, MCW_
     MCW_T d2 = 1 + c_00_11 + (a0 * a0 + b0 * b1 + z2) * i00 * i01 + (aa + b1 * b1) * i11 * i01;
     MCW_T zr = z * i00;
     MCW_T t1 = zr * (wa * i10) * (wb * i11) / d1, t2 = zr * (wa * i11) * (wb * i01) / d2;
-    *re = 1 - t1 * t2;
+    *re = 1 - MCW_FN(mcw__rect_floor)(t1) * MCW_FN(mcw__rect_floor)(t2);
     *im = t1 + t2;
 }
 
@@ -200,7 +209,7 @@ static inline MCW_T MCW_FN(mcw__rect_solid_angle)(MCW_T x0, MCW_T x1, MCW_T wx, 
             MCW_T qr, qi, r;
             MCW_FN(mcw__rect_quadrant)(px[3 * i], px[3 * i + 1], px[3 * i + 2], py[3 * j],
                                        py[3 * j + 1], py[3 * j + 2], z, &qr, &qi);
-            r = re * qr - im * qi;
+            r = re * qr - MCW_FN(mcw__rect_floor)(im) * MCW_FN(mcw__rect_floor)(qi);
             im = re * qi + im * qr;
             re = r;
         }
@@ -403,10 +412,19 @@ static inline int MCW_FN(mcw__param_rectangle)(const MCW_T *in, MCW_FN(mcw_spher
 
 /* ------------------------------------------------------------------ the map */
 
-/* Solid angle of [a, b] x [y0, y1] for x0 <= a <= b <= x1, of width w = b - a. */
-static inline MCW_T MCW_FN(mcw__rect_strip)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_T a,
-                                            MCW_T b, MCW_T w) {
-    return MCW_FN(mcw__rect_solid_angle)(a, b, w, r->y0, r->y1, r->wy, r->z0);
+/* Solid angle of [x0, x] x [y0, y1] (dx = x - x0, accurate) and of [x, x1] x [y0, y1]
+ * (dx = x1 - x): across x = 0 the precomputed part beyond 0 (-g0 or g1) plus one piece. */
+static inline MCW_T MCW_FN(mcw__rect_cdf_lo)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_T x,
+                                             MCW_T dx) {
+    return r->x0 < 0 && x > 0
+               ? MCW_FN(mcw__rect_solid_angle)(0, x, x, r->y0, r->y1, r->wy, r->z0) - r->g0
+               : MCW_FN(mcw__rect_solid_angle)(r->x0, x, dx, r->y0, r->y1, r->wy, r->z0);
+}
+static inline MCW_T MCW_FN(mcw__rect_cdf_hi)(const MCW_FN(mcw_spherical_rectangle) *r, MCW_T x,
+                                             MCW_T dx) {
+    return r->x1 > 0 && x < 0
+               ? MCW_FN(mcw__rect_solid_angle)(x, 0, -x, r->y0, r->y1, r->wy, r->z0) + r->g1
+               : MCW_FN(mcw__rect_solid_angle)(x, r->x1, dx, r->y0, r->y1, r->wy, r->z0);
 }
 
 /* asinh(t) for any finite t (log1p form; log(2 |t|) beyond 2^20). */
@@ -476,8 +494,8 @@ static inline MCW_T MCW_FN(mcw__rect_sample_x)(const MCW_FN(mcw_spherical_rectan
     }
     x = x > lo ? (x < hi ? x : hi) : lo; /* NaN goes to lo */
     for (it = 0; it < MCW__RECT_MAXIT; ++it) {
-        MCW_T f = upper ? rest - MCW_FN(mcw__rect_strip)(r, x, r->x1, r->x1 - x)
-                        : MCW_FN(mcw__rect_strip)(r, r->x0, x, x - r->x0) - target;
+        MCW_T f = upper ? rest - MCW_FN(mcw__rect_cdf_hi)(r, x, r->x1 - x)
+                        : MCW_FN(mcw__rect_cdf_lo)(r, x, x - r->x0) - target;
         MCW_T d2, r0, r1, g, gp, nu, kappa, xn;
         int converged;
         if (f < 0) lo = x, lo_open = 0;
@@ -614,10 +632,10 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_rectangle_to_square)(MCW_VEC3 w,
     if (!(dx1 > 0)) x = r->x1, dx1 = 0, dx0 = r->wx;
     if (!(dy0 > 0)) y = r->y0, dy0 = 0, dy1 = r->wy;
     if (!(dy1 > 0)) y = r->y1, dy1 = 0, dy0 = r->wy;
-    a = MCW_FN(mcw__rect_strip)(r, r->x0, x, dx0);
+    a = MCW_FN(mcw__rect_cdf_lo)(r, x, dx0);
     u0 = a <= MCW_R(0.5) * r->solid_angle
              ? a / r->solid_angle
-             : 1 - MCW_FN(mcw__rect_strip)(r, x, r->x1, dx1) / r->solid_angle;
+             : 1 - MCW_FN(mcw__rect_cdf_hi)(r, x, dx1) / r->solid_angle;
     d2 = x * x + r->z0 * r->z0;
     r0 = MCW_SQRT(d2 + r->y0 * r->y0);
     r1 = MCW_SQRT(d2 + r->y1 * r->y1);
@@ -635,3 +653,4 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_rectangle_to_square)(MCW_VEC3 w,
 #undef MCW__RECT_CONV
 #undef MCW__RECT_Z_MIN
 #undef MCW__RECT_OMEGA_MIN
+#undef MCW__RECT_FLOOR
