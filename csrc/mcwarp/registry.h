@@ -47,7 +47,9 @@
       "three finite vertices relative to the viewpoint, spanning a solid angle > 0")   \
     P(10, rectangle, 9, "3x3", "",                                                     \
       "corner, edge_x, edge_y relative to the viewpoint: finite, edges non-zero and "  \
-      "perpendicular, spanning a solid angle > 0")                                     \
+      "perpendicular (|ex.ey| <= 1e-4 |ex||ey|), the viewpoint off the plane (height " \
+      "and edges >= 2^-55 of the coordinates' scale in float32, 2^-503 in float64; "   \
+      "solid angle >= 2^-100 sr / 2^-967 sr)")                                         \
     P(11, kappa, 1, "", "", "concentration, finite and >= 0 (0 gives the uniform sphere)") \
     P(12, g, 1, "", "", "mean cosine, -1 < g < 1 (g > 0 scatters forward, towards the axis)")
 
@@ -133,7 +135,7 @@
 #define MCW_REGISTRY_RECTANGLE(X)                                                      \
     X(square_to_spherical_rectangle, rectangle, 2, 3, MCW_P_RECTANGLE, 1,              \
       spherical_rectangle_to_square, solid_angle, sphere,                              \
-      "uniform direction in the solid angle of a rectangle (Urena's area-preserving map, stable for tiny, distant and edge-on rectangles)", \
+      "uniform direction in the solid angle of a rectangle (Urena's area-preserving map)", \
       "C. Urena, M. Fajardo, A. King, An Area-Preserving Parametrization for Spherical Rectangles, EGSR 2013 (CGF 32(4)); solid angle: A. Van Oosterom, J. Strackee, IEEE Trans. Biomed. Eng. 30(2), 1983")
 #define MCW_REGISTRY_VMF(X)
 #define MCW_REGISTRY_HG(X)

@@ -31,46 +31,69 @@
  * the triple product is z0 times the piece's edge lengths (exact), every dot product is a
  * sum of non-negative terms, so no step cancels.  The half-angles of the (up to eight)
  * triangles add by complex multiplication of (1 - t1 t2, t1 + t2) factors, and one atan2
- * gives the total.  Measured: within 2 ulps of a 50-digit reference for unit squares at
+ * gives the total.  Measured: within 2.3 ulps of a 50-digit reference for unit squares at
  * distances 1 ... 1e4, face-on, oblique and edge-on (viewpoint 1e-6 of the size above the
- * plane), where the angle-sum form g0 + g1 + g2 + g3 - 2 pi keeps no digit in float32 below
- * about 1e-6 sr.
+ * plane), above the centre (6.28 sr) and next to an edge, where the angle-sum form
+ * g0 + g1 + g2 + g3 - 2 pi keeps no digit in float32 below about 1e-6 sr (nor in float64
+ * seen edge-on).
  *
  * First coordinate.  x_u solves Omega([x0, x_u] x [y0, y1]) = u0 Omega, or for u0 > 1/2
  * Omega([x_u, x1] x [y0, y1]) = (1 - u0) Omega, the sub-rectangle's solid angle computed by
- * the same stable formula, so the residual is accurate relative to the smaller part (the
- * cdf's flat tails, where the density is 1e-6 of its peak, keep their precision).  Start:
- * Urena's closed form sin(phi) = sin A / sqrt((b1 - b0)^2 + 4 b0 b1 sin^2(A/2)), phi the
- * angle of the moving edge's plane (x = z0 tan phi), A the signed solid angle of
- * [0, x_u] x [y0, y1], b_j = y_j / sqrt(y_j^2 + z0^2); where |sin phi| is near 1 (x_u >> z0,
- * the edge-on case, where 1 - sin^2 phi cancels) the start is linear in phi instead.  Then
- * Halley steps (the derivative is z0 (h1 - h0) / (x^2 + z0^2), the second derivative in
- * closed form) inside a bracket, with bisection when a step leaves it, until the step is
- * below sqrt(eps)/4 of sqrt(x^2 + z0^2) (the next step would be below an ulp): 1 to 3
- * residual evaluations in the cases measured, at most MCW__RECT_MAXIT.
+ * the same stable formula (across x = 0 as the precomputed half plus one piece), so the
+ * residual is accurate relative to the smaller part: the cdf's flat tails, where the
+ * density is 1e-6 of its peak, keep their precision.  Start: Urena's closed form
+ *     sin(phi) = sin A / sqrt((b1 - b0)^2 + 4 b0 b1 sin^2(A/2)),   x = z0 tan(phi),
+ * phi the angle of the moving edge's plane, A the signed solid angle of [0, x_u] x [y0, y1]
+ * (precomputed part plus u0 Omega), b_j = y_j / sqrt(y_j^2 + z0^2) -- where it is reliable:
+ * not where A cancels (u0 Omega << |A|) nor where 1 - |sin(phi)| < 64 eps (x_u >> z0, the
+ * edge-on case).  There the start is a rational cdf m t / (t + k (1 - t)) on the part of
+ * [x0, x1] on one side of x = 0 that holds the sample (exact for a density ~ 1 / (x - c)^2,
+ * k^2 the ratio of the end densities).  Then Halley steps, f' = z0 (h1 - h0) / (x^2 + z0^2)
+ * and f'' in closed form (its difference y1 / r1^3 - y0 / r0^3 written without
+ * cancellation), inside the bracket the residuals' signs give; a step leaving it goes to an
+ * end not yet evaluated (the root may be there) or bisects in asinh(x / z0) (geometric far
+ * from the foot, arithmetic near it), as does a run of growing steps ("creeping" in a tail).
+ * The last step is taken once it is below 2^-14 (float64: 2^-28) of sqrt(x^2 + z0^2) or the
+ * residual is at the rounding level of its terms.  Measured on 192 000 samples of 3 000
+ * random rectangles (edges 1e-3 ... 1e3, offsets and heights 1e-7 ... 1e4): 0.8 (float32)
+ * / 0.9 (float64) residual evaluations per sample on average, 99.9 % within 4, at most 10;
+ * with edges 1e-6 ... 1e6 and offsets 1e-12 ... 1e6, at most 29 to the last ulp, and
+ * MCW__RECT_MAXIT = 24 still leaves x_u within 2 ulps.  x_u is within 2.2 ulps of
+ * max(|x_u|, x1 - x0) of the exact root in all of these (float32 against float64).
  *
  * Second coordinate.  Urena's h_v = h0 + u1 (h1 - h0), h_j = y_j / sqrt(d^2 + y_j^2),
  * d^2 = x_u^2 + z0^2, y_v = h_v d / sqrt(1 - h_v^2), with h1 - h0 computed as a difference
  * of square roots without cancellation, and 1 - h_v^2 = (1 - h_v)(1 + h_v) from
  * 1 -+ h_v = (1 - u1)(1 -+ h0) + u1 (1 -+ h1), where 1 -+ h_j near 0 is d^2 / (r (r + |y|)):
- * sums of non-negative terms, accurate even when h_v is 1 - 1e-12.
+ * sums of non-negative terms, accurate even when h_v is 1 - 1e-12.  Within 3.7 ulps.
  *
  * Directions.  The point (x_u, y_v, z0) is turned into a unit direction by the rounded
- * frame; the direction is then known to a few ulps of 1 absolute (its angle), which is all a
- * unit vector can hold: a rectangle 1e-4 rad across is resolved to ~1e-3 of its size in
- * float32.  The density is 1 / Omega inside the rectangle's cone, widened by an angular
- * slack of MCW_SUPPORT_SLACK (8 ulps of 1) so that every produced sample has pdf > 0, and 0
- * outside.  The inverse intersects the direction with the plane and evaluates the cdfs by
- * the same stable formulas; it is backward stable (exact for a direction within a few ulps
- * of 1 of the given one), so its error in u is that of the direction times the condition
- * number, about 1 / (the rectangle's angular size across the direction).
+ * frame: within 2.3 ulps of 1 (angle and components) of the exact map's, which is all a
+ * unit vector can hold (a rectangle 1e-4 rad across is resolved to ~1e-3 of its size in
+ * float32, a sliver seen 1e-6 above its plane not at all).  The density is 1 / Omega inside
+ * the rectangle's cone widened by an angle of MCW_SUPPORT_SLACK (8 ulps of 1; produced
+ * samples lie within 2 ulps of it), so every sample has pdf > 0, and 0 outside.  The
+ * inverse meets the direction with the plane -- the hit point and its offsets from the
+ * edges, (z0 l.x - x0 l.z) / l.z by Kahan's difference of products -- and evaluates the cdfs
+ * by the same stable formulas: where the frame is exact (edges along the axes) within 2 ulps
+ * at any distance; else backward stable (exact for a direction within a few ulps of 1 of
+ * the given one), so its error in u is eps times the condition number, about the distance
+ * in rectangle sizes (1e4 ulps at 1e4).
  *
- * Range: every finite rectangle with non-zero, perpendicular (1e-4) edges and the viewpoint
- * off its plane, with solid angle >= the smallest normal number, and the viewpoint's height
- * z0 >= 2^-55 (float32) / 2^-503 (float64) times the largest input coordinate (closer to
- * the plane some intermediate would underflow): the setup refuses anything else with
- * MCW_ERR_PARAM - MCW__PID_rectangle and fills the struct with NaN, so that every function
- * returns NaN (the scalar API's convention).
+ * No product of three lengths is formed (ratios instead), and products of small
+ * corrections are floored at 2^-60 (float64 2^-510) so no subnormal number appears.
+ *
+ * Range: finite inputs, non-zero edges perpendicular to 1e-4, the viewpoint off the plane;
+ * the height z0 and both edge lengths at least 2^-55 (float32) / 2^-503 (float64) times the
+ * power of two just above the largest input coordinate (below that, intermediates would
+ * underflow), and the solid angle at least 2^-100 sr (float32, 7.9e-31) / 2^-967 sr
+ * (float64), 2^23 ulps above underflow (below it the map was measured to lose up to 1e3
+ * ulps).  The setup refuses anything else with MCW_ERR_PARAM - MCW__PID_rectangle and fills
+ * the struct with NaN, so that every function returns NaN (the scalar API's convention).
+ *
+ * The setup's error-free products use fma(), correct whatever the compiler's contraction
+ * setting (a software fma where the CPU has none; the setup runs once per rectangle).
+ * MCW__RECT_MAXIT (default 24) may be defined before including mcwarp/rectangle.h.
  */
 
 #if MCW_PREC == 32
@@ -273,15 +296,15 @@ static inline int MCW_FN(mcw__rect_unit_scale)(MCW_VEC3 *v, int *k) {
 }
 
 /** Prepare the rectangle with the given corner and edges (relative to the viewpoint) for
- *  sampling: the local frame, the local coordinates computed exactly to a few ulps by
- *  error-free transformations, the solid angle and the constants of the map (see the top of
+ *  sampling: the local frame, the local coordinates computed to a few ulps by error-free
+ *  transformations, the solid angle and the constants of the map (see the top of
  *  mcwarp/impl/rectangle.inl).  Prepare a light once per shading point and sample it many
  *  times.  Returns MCW_OK, or MCW_ERR_PARAM - MCW__PID_rectangle (and *out filled with NaN)
  *  when a value is not finite, an edge is zero, the edges are not perpendicular to within
- *  |ex.ey| <= 1e-4 |ex||ey|, the viewpoint lies in the rectangle's plane or closer to it than
- *  2^-55 (float32) / 2^-503 (float64) of the largest input coordinate, or the solid angle is
- *  not a normal number.  Not perpendicular edges: the rectangle of edges ex and
- *  ey' = ey - (ex.ey / ex.ex) ex is sampled. */
+ *  |ex.ey| <= 1e-4 |ex||ey|, the viewpoint lies in the rectangle's plane, the height or an
+ *  edge is below 2^-55 (float32) / 2^-503 (float64) of the coordinate scale, or the solid
+ *  angle is below 2^-100 / 2^-967 sr.  Not exactly perpendicular edges: the rectangle of
+ *  edges ex and ey' = ey - (ex.ey / ex.ex) ex is sampled (ey itself when they are). */
 static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC3 edge_x,
                                                         MCW_VEC3 edge_y,
                                                         MCW_FN(mcw_spherical_rectangle) *out) {
