@@ -130,7 +130,7 @@ def test_solid_angle_and_pdf_within_4_ulps_of_mpmath(label, dtype):
     err = float(abs(mpmath.mpf(float(p[0])) * exact - 1) / P.eps)
     assert err <= 4.0, f"{label}: pdf off by {err:.3g} ulps"
     # every produced sample lies in the support of the exact reference pdf
-    fwd, pdf_ref, _ = R.REFERENCES[R.STEM]
+    pdf_ref = R.REFERENCES[R.STEM][1]
     for x in w[::7]:
         assert pdf_ref([mpmath.mpf(float(c)) for c in x], (q.astype(np.float64),), P) > 0
 
