@@ -129,7 +129,18 @@
       "PBRT-v4, Sec. A.5.4 (SampleUniformCone), written in 1 - cos")
 
 #define MCW_REGISTRY_PROFILE(X)
-#define MCW_REGISTRY_TRIANGLE(X)
+#define MCW_REGISTRY_TRIANGLE(X)                                                       \
+    X(square_to_uniform_triangle, triangle, 2, 2, MCW_P_NONE, 1, uniform_triangle_to_square, \
+      area, triangle, "uniform point of the reference triangle, as barycentrics (b0, b1)", \
+      "E. Heitz, A Low-Distortion Map Between Triangle and Square, 2019")              \
+    X(square_to_uniform_triangle_3d, triangle, 2, 3, MCW_P_VERTICES, 1,                \
+      uniform_triangle_3d_to_square, area, triangle_3d,                                \
+      "uniform point of a triangle in space (Heitz's low-distortion map)",             \
+      "E. Heitz, A Low-Distortion Map Between Triangle and Square, 2019")              \
+    X(square_to_spherical_triangle, triangle, 2, 3, MCW_P_TRIANGLE, 1,                 \
+      spherical_triangle_to_square, solid_angle, sphere,                               \
+      "uniform direction in the solid angle of a triangle seen from the origin",       \
+      "J. Arvo, Stratified Sampling of Spherical Triangles, SIGGRAPH 1995; solid angle: Van Oosterom & Strackee, IEEE TBME 30(2), 1983")
 #define MCW_REGISTRY_RECTANGLE(X)
 #define MCW_REGISTRY_VMF(X)
 #define MCW_REGISTRY_HG(X)

@@ -7,6 +7,7 @@
 #define MCWARP_TRIANGLE_H
 
 #include "mcwarp/common.h"
+#include "mcwarp/registry.h" /* parameter ids: the status codes of the setup functions */
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"

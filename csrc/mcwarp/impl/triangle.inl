@@ -1,1 +1,615 @@
-/* mcwarp/impl/triangle.inl -- body of mcwarp/triangle.h for one precision (see impl/prec_begin.h). */
+/* mcwarp/impl/triangle.inl -- body of mcwarp/triangle.h for one precision (see impl/prec_begin.h).
+ *
+ * Three warps:
+ *   square_to_uniform_triangle      u -> barycentrics (b0, b1) of the reference triangle
+ *                                   b0, b1 >= 0, b0 + b1 <= 1 (Heitz 2019), area measure
+ *   square_to_uniform_triangle_3d   u -> a uniform point of a triangle in space (the same map)
+ *   square_to_spherical_triangle    u -> a uniform direction in the spherical triangle a
+ *                                   triangle subtends at the origin (Arvo 1995), solid angle
+ *
+ * The two triangle parameters are structs that a setup function prepares once per
+ * triangle (mcw_triangle_setup, mcw_spherical_triangle_setup); the batch kernels call it
+ * once per call through the validators mcw__param_vertices / mcw__param_triangle.  A
+ * struct whose setup failed holds NaNs, so every scalar function then returns NaN.
+ *
+ * Accurate arithmetic in the setup only: fma-based products (Kahan's difference of
+ * products; Ogita-Rump-Oishi Dot2) for the normal and the triple product, computed as if
+ * in twice the working precision and rounded once.  The per-sample functions use plain
+ * arithmetic (no fma: without hardware FMA, C99 fma() is a slow library call).
+ */
+
+#if MCW_PREC == 32
+#define MCW__FMA fmaf
+#define MCW__ILOGB ilogbf
+#define MCW__LDEXP ldexpf
+#define MCW__MIN_NORMAL 0x1p-126f
+#else
+#define MCW__FMA fma
+#define MCW__ILOGB ilogb
+#define MCW__LDEXP ldexp
+#define MCW__MIN_NORMAL 0x1p-1022
+#endif
+
+/* ------------------------------------------------------------------ vector helpers */
+
+static inline MCW_VEC3 MCW_FN(mcw__add3)(MCW_VEC3 a, MCW_VEC3 b) {
+    return MCW_FN(mcw_make_vec3)(a.x + b.x, a.y + b.y, a.z + b.z);
+}
+static inline MCW_VEC3 MCW_FN(mcw__sub3)(MCW_VEC3 a, MCW_VEC3 b) {
+    return MCW_FN(mcw_make_vec3)(a.x - b.x, a.y - b.y, a.z - b.z);
+}
+static inline MCW_VEC3 MCW_FN(mcw__scale3)(MCW_VEC3 a, MCW_T s) {
+    return MCW_FN(mcw_make_vec3)(a.x * s, a.y * s, a.z * s);
+}
+static inline MCW_VEC3 MCW_FN(mcw__cross3)(MCW_VEC3 a, MCW_VEC3 b) {
+    return MCW_FN(mcw_make_vec3)(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+}
+static inline MCW_T MCW_FN(mcw__norm3)(MCW_VEC3 a) { return MCW_SQRT(MCW_FN(mcw_dot)(a, a)); }
+static inline int MCW_FN(mcw__finite3)(MCW_VEC3 a) {
+    return isfinite(a.x) && isfinite(a.y) && isfinite(a.z);
+}
+static inline MCW_T MCW_FN(mcw__max_abs3)(MCW_VEC3 a) {
+    MCW_T m = MCW_FABS(a.x);
+    m = MCW_FABS(a.y) > m ? MCW_FABS(a.y) : m;
+    return MCW_FABS(a.z) > m ? MCW_FABS(a.z) : m;
+}
+
+/* a b - c d with at most about one ulp of error, whatever the cancellation (Kahan's
+ * algorithm; C.-P. Jeannerod, N. Louvet, J.-M. Muller, "Further analysis of Kahan's
+ * algorithm for the accurate computation of 2x2 determinants", Math. Comp. 82, 2013:
+ * relative error <= 2u). */
+static inline MCW_T MCW_FN(mcw__diff_of_products)(MCW_T a, MCW_T b, MCW_T c, MCW_T d) {
+    MCW_T w = c * d;
+    MCW_T err = MCW__FMA(-c, d, w); /* w - c d, exactly */
+    MCW_T f = MCW__FMA(a, b, -w);
+    return f + err;
+}
+
+/* Cross product, each component by mcw__diff_of_products. */
+static inline MCW_VEC3 MCW_FN(mcw__cross3_acc)(MCW_VEC3 a, MCW_VEC3 b) {
+    return MCW_FN(mcw_make_vec3)(MCW_FN(mcw__diff_of_products)(a.y, b.z, a.z, b.y),
+                                 MCW_FN(mcw__diff_of_products)(a.z, b.x, a.x, b.z),
+                                 MCW_FN(mcw__diff_of_products)(a.x, b.y, a.y, b.x));
+}
+
+/* Dot product as if computed in twice the working precision and rounded once (Dot2 of
+ * T. Ogita, S. M. Rump, S. Oishi, "Accurate sum and dot product", SIAM J. Sci. Comput.
+ * 26(6), 2005: exact products by fma, error-free sums by TwoSum). */
+static inline MCW_T MCW_FN(mcw__dot3_acc)(MCW_VEC3 a, MCW_VEC3 b) {
+    MCW_T av[3], bv[3], p, s;
+    int i;
+    av[0] = a.x; av[1] = a.y; av[2] = a.z;
+    bv[0] = b.x; bv[1] = b.y; bv[2] = b.z;
+    p = av[0] * bv[0];
+    s = MCW__FMA(av[0], bv[0], -p);
+    for (i = 1; i < 3; ++i) {
+        MCW_T h = av[i] * bv[i];
+        MCW_T r = MCW__FMA(av[i], bv[i], -h);
+        MCW_T t = p + h;
+        MCW_T z = t - p;
+        s += ((p - (t - z)) + (h - z)) + r;
+        p = t;
+    }
+    return p + s;
+}
+
+/* ================================================================== planar triangles */
+
+/** Uniform point of the reference triangle b0, b1 >= 0, b0 + b1 <= 1, as barycentrics
+ *  (b0, b1) of vertices 0 and 1 (b2 = 1 - b0 - b1); density per unit area 2 (see
+ *  mcw_square_to_uniform_triangle_pdf).  The low-distortion map of E. Heitz, "A
+ *  Low-Distortion Map Between Triangle and Square", 2019: if u0 < u1, b0 = u0/2 and
+ *  b1 = u1 - b0, else b1 = u1/2 and b0 = u0 - b1.  It is continuous, keeps strata
+ *  compact, and b0 + b1 = max(u0, u1) (so b2 = 1 - max(u0, u1) is exact near vertex 2:
+ *  mcw__triangle_b2).  Each coordinate has one rounding, so points near every vertex
+ *  keep full relative precision.  u is clamped to [0, 1] (u = 1 gives a point on the
+ *  edge b0 + b1 = 1, inside the closed triangle); NaN propagates. */
+static inline MCW_VEC2 MCW_FN(mcw_square_to_uniform_triangle)(MCW_VEC2 u) {
+    MCW_T u0 = MCW_FN(mcw__clamp01)(u.x), u1 = MCW_FN(mcw__clamp01)(u.y);
+    MCW_T h0 = MCW_R(0.5) * u0, h1 = MCW_R(0.5) * u1;
+    int lower = u0 < u1;
+    return MCW_FN(mcw_make_vec2)(lower ? h0 : u0 - h1, lower ? u1 - h0 : h1);
+}
+
+/* b2 = 1 - b0 - b1 of the sample u, exactly: 1 - max(u0, u1). */
+static inline MCW_T MCW_FN(mcw__triangle_b2)(MCW_VEC2 u) {
+    MCW_T u0 = MCW_FN(mcw__clamp01)(u.x), u1 = MCW_FN(mcw__clamp01)(u.y);
+    return 1 - (u0 < u1 ? u1 : u0);
+}
+
+/** Density of mcw_square_to_uniform_triangle per unit area of the (b0, b1) plane: 2 on
+ *  the closed reference triangle (b0, b1 >= -8 ulp, b0 + b1 <= 1 + 8 ulp, so rounded
+ *  samples stay inside), else 0 (NaN gives 0). */
+static inline MCW_T MCW_FN(mcw_square_to_uniform_triangle_pdf)(MCW_VEC2 b) {
+    int inside = b.x >= -MCW_SUPPORT_SLACK && b.y >= -MCW_SUPPORT_SLACK &&
+                 b.x + b.y <= 1 + MCW_SUPPORT_SLACK;
+    return inside ? MCW_R(2.0) : MCW_R(0.0);
+}
+
+/** Inverse of mcw_square_to_uniform_triangle, exact and division-free (Heitz 2019):
+ *  u = (b0 + b1, 2 b1) if b0 > b1, else (2 b0, b0 + b1); clamped to [0, 1 - ulp]^2
+ *  (points outside the triangle clamp; NaN propagates).  No 0/0 at any vertex, unlike
+ *  the inverse of the sqrt map (u1 = b1 / (1 - b0)). */
+static inline MCW_VEC2 MCW_FN(mcw_uniform_triangle_to_square)(MCW_VEC2 b) {
+    MCW_T s = b.x + b.y;
+    int upper = b.x > b.y;
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(upper ? s : 2 * b.x),
+                                 MCW_FN(mcw__clamp_open)(upper ? 2 * b.y : s));
+}
+
+/** A triangle in space, prepared by mcw_triangle_setup: its vertices, the edges from p0,
+ *  the dual vectors g_k (b_k = (x - base_k) . g_k is the barycentric coordinate of x:
+ *  g_k is the inward normal of the edge opposite vertex k over the height of vertex k;
+ *  base_0 = p1, base_1 = base_2 = p0), the unit normal, 1/area, and the support
+ *  tolerances of the pdf (in distance, tol, and in barycentric units, tol_b). */
+typedef struct MCW_FN(mcw_triangle) {
+    MCW_VEC3 p0, p1, p2;
+    MCW_VEC3 e1, e2;     /* p1 - p0, p2 - p0 */
+    MCW_VEC3 g0, g1, g2; /* dual vectors of the barycentric coordinates */
+    MCW_VEC3 normal;     /* unit normal (e1 x e2) / |e1 x e2| */
+    MCW_T inv_area;      /* the pdf inside: 2 / |e1 x e2| */
+    MCW_T tol;           /* distance slack: 16 ulp of the largest vertex coordinate */
+    MCW_T tol_b0, tol_b1, tol_b2; /* tol |g_k|: the slack in barycentric units */
+} MCW_FN(mcw_triangle);
+
+/** Prepare a triangle of vertices p0, p1, p2 for the triangle_3d warps: edges, normal
+ *  (by fma-compensated cross product, accurate for slivers), area, the barycentric dual
+ *  vectors and the pdf's support tolerances.  Returns MCW_OK, or MCW_ERR_PARAM -
+ *  MCW__PID_vertices when a coordinate is not finite, the area is not a normal
+ *  positive number with finite reciprocal, or the vertices are collinear to within
+ *  8 ulp (|e1 x e2| <= 8 eps |e1| |e2|); the struct is then filled with NaN, so the
+ *  scalar functions give NaN. */
+static inline int MCW_FN(mcw_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p2,
+                                             MCW_FN(mcw_triangle) *out) {
+    MCW_VEC3 e1 = MCW_FN(mcw__sub3)(p1, p0), e2 = MCW_FN(mcw__sub3)(p2, p0);
+    MCW_VEC3 n = MCW_FN(mcw__cross3_acc)(e1, e2);
+    MCW_T len = MCW_FN(mcw__norm3)(n);
+    MCW_T l1 = MCW_FN(mcw__norm3)(e1), l2 = MCW_FN(mcw__norm3)(e2);
+    MCW_T big = MCW_FN(mcw__max_abs3)(p0), inv_len;
+    MCW_VEC3 nh;
+    int ok = MCW_FN(mcw__finite3)(p0) && MCW_FN(mcw__finite3)(p1) && MCW_FN(mcw__finite3)(p2) &&
+             isfinite(len) && len >= MCW__MIN_NORMAL && isfinite(2 / len) &&
+             len / l1 / l2 > MCW_SUPPORT_SLACK;
+    if (!ok) {
+        MCW_VEC3 nan3 = MCW_FN(mcw_make_vec3)(MCW_NAN, MCW_NAN, MCW_NAN);
+        out->p0 = out->p1 = out->p2 = out->e1 = out->e2 = nan3;
+        out->g0 = out->g1 = out->g2 = out->normal = nan3;
+        out->inv_area = out->tol = out->tol_b0 = out->tol_b1 = out->tol_b2 = MCW_NAN;
+        return MCW_ERR_PARAM - MCW__PID_vertices;
+    }
+    big = MCW_FN(mcw__max_abs3)(p1) > big ? MCW_FN(mcw__max_abs3)(p1) : big;
+    big = MCW_FN(mcw__max_abs3)(p2) > big ? MCW_FN(mcw__max_abs3)(p2) : big;
+    inv_len = 1 / len;
+    nh = MCW_FN(mcw__scale3)(n, inv_len);
+    out->p0 = p0;
+    out->p1 = p1;
+    out->p2 = p2;
+    out->e1 = e1;
+    out->e2 = e2;
+    out->normal = nh;
+    /* g1 = (e2 x n) / |n|^2, g2 = (n x e1) / |n|^2, g0 = (n x (p2 - p1)) / |n|^2 */
+    out->g1 = MCW_FN(mcw__scale3)(MCW_FN(mcw__cross3)(e2, nh), inv_len);
+    out->g2 = MCW_FN(mcw__scale3)(MCW_FN(mcw__cross3)(nh, e1), inv_len);
+    out->g0 = MCW_FN(mcw__scale3)(MCW_FN(mcw__cross3)(nh, MCW_FN(mcw__sub3)(p2, p1)), inv_len);
+    out->inv_area = 2 * inv_len;
+    out->tol = 2 * MCW_SUPPORT_SLACK * big;
+    out->tol_b0 = out->tol * MCW_FN(mcw__norm3)(out->g0);
+    out->tol_b1 = out->tol * MCW_FN(mcw__norm3)(out->g1);
+    out->tol_b2 = out->tol * MCW_FN(mcw__norm3)(out->g2);
+    return MCW_OK;
+}
+
+/* Validate the 9 batch values p0, p1, p2 and prepare the triangle. */
+static inline int MCW_FN(mcw__param_vertices)(const MCW_T *in, MCW_FN(mcw_triangle) *out) {
+    if (!in) return 1;
+    return MCW_FN(mcw_triangle_setup)(MCW_FN(mcw__load3)(in), MCW_FN(mcw__load3)(in + 3),
+                                      MCW_FN(mcw__load3)(in + 6), out) != MCW_OK;
+}
+
+/** Uniform point of a triangle in space (density per unit area 1 / area, see
+ *  mcw_square_to_uniform_triangle_3d_pdf): the barycentrics of the Heitz 2019 map
+ *  (mcw_square_to_uniform_triangle), b1 = u1 - u0/2 or u1/2 and b2 = 1 - max(u0, u1)
+ *  exactly, and p = p0 + (b1 e1 + b2 e2).  Near vertex 0 the point keeps the precision
+ *  of b1, b2; near vertices 1 and 2, p0 + e1 = p1 and p0 + e2 = p2 exactly whenever the
+ *  edge differences were exact (nearby coordinates).  The triangle comes from
+ *  mcw_triangle_setup; u is clamped to [0, 1]. */
+static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_triangle_3d)(MCW_VEC2 u,
+                                                                 MCW_FN(mcw_triangle) tri) {
+    MCW_VEC2 b = MCW_FN(mcw_square_to_uniform_triangle)(u);
+    MCW_T b2 = MCW_FN(mcw__triangle_b2)(u);
+    MCW_VEC3 d = MCW_FN(mcw__add3)(MCW_FN(mcw__scale3)(tri.e1, b.y), MCW_FN(mcw__scale3)(tri.e2, b2));
+    return MCW_FN(mcw__add3)(tri.p0, d);
+}
+
+/* Barycentric coordinates (b0, b1, b2) of x and its signed distance from the plane. */
+static inline MCW_VEC4 MCW_FN(mcw__triangle_coords)(MCW_VEC3 x, MCW_FN(mcw_triangle) tri) {
+    MCW_VEC3 d0 = MCW_FN(mcw__sub3)(x, tri.p0), d1 = MCW_FN(mcw__sub3)(x, tri.p1);
+    MCW_VEC4 r;
+    r.x = MCW_FN(mcw_dot)(d1, tri.g0);
+    r.y = MCW_FN(mcw_dot)(d0, tri.g1);
+    r.z = MCW_FN(mcw_dot)(d0, tri.g2);
+    r.w = MCW_FN(mcw_dot)(d0, tri.normal);
+    return r;
+}
+
+/** Density of mcw_square_to_uniform_triangle_3d per unit area: 1 / area for points of
+ *  the triangle, else 0.  The support is widened by tol = 16 ulp of the largest vertex
+ *  coordinate (the precision a point of the triangle can be stored to): a point counts
+ *  when its distance from the plane is <= tol and each barycentric coordinate (from the
+ *  edge functions, b_k = (x - base_k) . g_k) is >= -tol / height_k. */
+static inline MCW_T MCW_FN(mcw_square_to_uniform_triangle_3d_pdf)(MCW_VEC3 x,
+                                                                  MCW_FN(mcw_triangle) tri) {
+    MCW_VEC4 c = MCW_FN(mcw__triangle_coords)(x, tri);
+    int inside = MCW_FABS(c.w) <= tri.tol && c.x >= -tri.tol_b0 && c.y >= -tri.tol_b1 &&
+                 c.z >= -tri.tol_b2;
+    return inside ? tri.inv_area : (tri.inv_area == tri.inv_area ? MCW_R(0.0) : MCW_NAN);
+}
+
+/** Inverse of mcw_square_to_uniform_triangle_3d: the barycentrics (b0, b1) of x from the
+ *  edge functions (b0 relative to p1, b1 relative to p0: solved in the triangle's own
+ *  edge basis, no 1 - b1 - b2 cancellation), then the Heitz inverse
+ *  (mcw_uniform_triangle_to_square); u in [0, 1 - ulp]^2.  A point off the plane is
+ *  projected onto it along the normal; points outside the triangle clamp. */
+static inline MCW_VEC2 MCW_FN(mcw_uniform_triangle_3d_to_square)(MCW_VEC3 x,
+                                                                 MCW_FN(mcw_triangle) tri) {
+    MCW_VEC4 c = MCW_FN(mcw__triangle_coords)(x, tri);
+    return MCW_FN(mcw_uniform_triangle_to_square)(MCW_FN(mcw_make_vec2)(c.x, c.y));
+}
+
+/* ================================================================== spherical triangles
+ *
+ * Arvo's map in the form used here.  A, B, C are the unit vertex directions, omega the
+ * solid angle, u.x the position along an arc from B and u.y the area fraction:
+ *   1. C'' on the arc AC with solid angle(A, B, C'') = E = u.y omega.  Writing
+ *      C'' = cos(psi) A + sin(psi) t_AC (t_AC the unit tangent at A towards C), the Van
+ *      Oosterom-Strackee formula for A, B, C'' becomes linear in tan(psi / 2):
+ *          tan(psi / 2) = (1 + A.B) sin(E/2) / (tau cos(E/2) - beta sin(E/2)),
+ *      tau = A.(B x t_AC) = |T| / sin(b), beta = B.t_AC, b the arc AC (no square root,
+ *      no spurious root, no tan blow-up).  C'' - A = -(1 - cos psi) A + sin(psi) t_AC
+ *      keeps full relative precision for tiny triangles, and C'' is unit to an ulp
+ *      also when the arc AC is long (the chord point A + s (C - A) of Arvo's paper then
+ *      passes near the origin and loses digits in its normalisation).
+ *   2. The direction d at B of the arc from B to C'', at the angle phi from the arc BA:
+ *      for the sub-triangle A B C'' (angle alpha at A, side c = AB, solid angle E),
+ *      Girard and the cosine rule for angles give
+ *          tan(phi) = (cos alpha - cos(E - alpha)) / (sin(E - alpha) + sin(alpha) cos c),
+ *      evaluated in half angles (see mcw_square_to_spherical_triangle).  For u.y > 1/2
+ *      the same formula gives the angle from the arc BC, with C in A's role and the
+ *      solid angle (1 - u.y) omega of the complementary sub-triangle C B C''.  phi is
+ *      well-conditioned in u even where C'' nears -B (triangles near 2 pi): the plane
+ *      through B and C'' itself would be set by C'' + B, a tiny difference.
+ *   3. The point P = cos(theta) B + sin(theta) d with 1 - cos(theta) = t = u.x t_max,
+ *      t_max = 1 - B.C'' (from |C'' - B|^2 / 2, or 2 - |C'' + B|^2 / 2 when C'' is
+ *      beyond the equator about B), sin(theta) = sqrt(t (2 - t)); P = B + (sin(theta) d
+ *      - t B), so that the offset from B, which is all a tiny triangle has, keeps its
+ *      relative precision until the last addition.
+ * Every intermediate is O(1) after dividing by |T| or tau, so triangles of any solid angle
+ * down to ~16 times the smallest normal number are served, in float32 as in float64.
+ */
+
+/** A spherical triangle prepared for sampling by mcw_spherical_triangle_setup (all
+ *  directions seen from the origin).  A, B, C are the unit vertex directions; dB = B - A
+ *  and dC = C - A are computed from the unnormalised vertices without cancellation, so
+ *  a triangle of 1e-8 sr (edges of 1e-4) keeps full relative precision in them where
+ *  the rounded unit vectors would hold only ~eps absolute.  Read `omega` for the solid
+ *  angle. */
+typedef struct MCW_FN(mcw_spherical_triangle) {
+    MCW_VEC3 a, b;       /* unit vertex directions A = p0 / |p0|, B = p1 / |p1| */
+    MCW_VEC3 db;         /* B - A */
+    MCW_VEC3 n_ab, n_bc, n_ca; /* unit inward normals of the edge great circles */
+    MCW_VEC3 m;          /* A + B + C when the triangle lies in the hemisphere about it
+                          * with a margin (the pdf then also asks w . m >= 0), else 0 */
+    MCW_T omega;         /* the solid angle, in (0, 2 pi) */
+    MCW_T inv_omega;     /* the pdf inside: 1 / omega */
+    MCW_T half_turns;    /* omega / (4 pi): half the solid angle, in turns */
+    /* C'' measured from V = A (index 0, u.y <= 1/2) or from V = C (index 1, along the
+     * arc CA, with the complementary sub-triangle C B C''): V, the unit tangent at V
+     * along the arc, (1 + V.B) / tau, (B.t_V) / tau, and V - B */
+    MCW_VEC3 v_arc[2], t_arc[2], vb[2];
+    MCW_T ka_arc[2], kb_arc[2];
+    MCW_T inv_t;         /* 1 / |T|, T = A.(B x C) */
+    MCW_T sgn;           /* the sign of T: +1 for A, B, C counter-clockwise seen from outside */
+    /* for the direction of the arc at B, measured from the arc BA (index 0, u.y <= 1/2)
+     * or from the arc BC (index 1): the unit tangent at B along that arc, the inward
+     * edge normal (tangent at B, across the arc), the sine and cosine of the triangle's
+     * angle at A (resp. C), and sin^2(half the arc) / |T| */
+    MCW_VEC3 tan_b[2], across_b[2];
+    MCW_T sin_v[2], cos_v[2], kt[2];
+} MCW_FN(mcw_spherical_triangle);
+
+/* B - A for unit A = p0 / r0, B = p1 / r1, from e = p1 - p0 without cancellation:
+ * (e - A (r1 - r0)) / r1 with r1 - r0 = e . (p0 + p1) / (r0 + r1). */
+static inline MCW_VEC3 MCW_FN(mcw__unit_difference)(MCW_VEC3 e, MCW_VEC3 p0, MCW_VEC3 p1,
+                                                    MCW_VEC3 a, MCW_T r0, MCW_T r1) {
+    MCW_T dr = MCW_FN(mcw_dot)(e, MCW_FN(mcw__add3)(p0, p1)) / (r0 + r1);
+    return MCW_FN(mcw__scale3)(MCW_FN(mcw__sub3)(e, MCW_FN(mcw__scale3)(a, dr)), 1 / r1);
+}
+
+/* The unit tangent at the unit vector p along the great circle towards p + d:
+ * (p + d) - ((p + d).p) p = d + (|d|^2 / 2) p for unit p and p + d. */
+static inline MCW_VEC3 MCW_FN(mcw__tangent)(MCW_VEC3 p, MCW_VEC3 d) {
+    MCW_VEC3 t = MCW_FN(mcw__add3)(d, MCW_FN(mcw__scale3)(p, MCW_R(0.5) * MCW_FN(mcw_dot)(d, d)));
+    return MCW_FN(mcw__scale3)(t, 1 / MCW_FN(mcw__norm3)(t));
+}
+
+/** Prepare a spherical triangle: the triangle with vertices p0, p1, p2 (need not be unit:
+ *  the shading point is the origin, so pass the light's vertices minus the shading
+ *  point) as seen from the origin.  Solid angle by J. Van Oosterom, J. Strackee, "The
+ *  Solid Angle of a Plane Triangle", IEEE Trans. Biomed. Eng. 30(2), 1983, on the
+ *  unnormalised vertices: tan(omega / 2) = |T| / (1 + A.B + A.C + B.C), with the triple
+ *  product T = p0 . ((p1 - p0) x (p2 - p0)) / (|p0| |p1| |p2|) by fma-compensated
+ *  products (no cancellation for distant or sliver triangles) and the denominator
+ *  written 2 (1 + A.B) + (B - C).(C - A) in the accurate differences dB, dC, so that
+ *  omega is accurate to a few ulps for triangles of any size (1e-8 sr and far below).
+ *  The vertices are first scaled by a power of two (exactly) so that no square
+ *  overflows.  Returns MCW_OK, or MCW_ERR_PARAM - MCW__PID_triangle (the struct then
+ *  holds NaN) when: a coordinate is not finite or a vertex is the origin; omega is 0 or
+ *  below 16 times the smallest normal number (vertices coplanar with the origin, or
+ *  collinear); or the triangle is thinner than 32 ulp of angle (some vertex closer than
+ *  that to the great circle of the opposite edge) while not lying in a hemisphere
+ *  about A + B + C: a triangle within ulps of a hemisphere-filling great circle
+ *  (2 pi - omega below ~1e-5 (f32) / ~2e-14 (f64)), whose pdf support the angular slack
+ *  could not separate from its antipode.  Both windings are accepted. */
+static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p2,
+                                                       MCW_FN(mcw_spherical_triangle) *out) {
+    MCW_T big, scale, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, a1, e, den, omega;
+    MCW_T l_ab, l_bc, l_ca, l_max, mm, m_min, tau;
+    MCW_VEC3 e1, e2, a, b, c, db, dc, dbc, n_ab, n_bc, n_ca, m;
+    int ok = MCW_FN(mcw__finite3)(p0) && MCW_FN(mcw__finite3)(p1) && MCW_FN(mcw__finite3)(p2);
+    big = MCW_FN(mcw__max_abs3)(p0);
+    big = MCW_FN(mcw__max_abs3)(p1) > big ? MCW_FN(mcw__max_abs3)(p1) : big;
+    big = MCW_FN(mcw__max_abs3)(p2) > big ? MCW_FN(mcw__max_abs3)(p2) : big;
+    ok = ok && big > 0;
+    if (ok) {
+        /* exact scaling: the largest coordinate in [1, 2) */
+        scale = MCW__LDEXP(MCW_R(1.0), -MCW__ILOGB(big));
+        p0 = MCW_FN(mcw__scale3)(p0, scale);
+        p1 = MCW_FN(mcw__scale3)(p1, scale);
+        p2 = MCW_FN(mcw__scale3)(p2, scale);
+    }
+    n0 = MCW_FN(mcw__dot3_acc)(p0, p0);
+    n1 = MCW_FN(mcw__dot3_acc)(p1, p1);
+    n2 = MCW_FN(mcw__dot3_acc)(p2, p2);
+    ok = ok && n0 >= MCW__MIN_NORMAL && n1 >= MCW__MIN_NORMAL && n2 >= MCW__MIN_NORMAL;
+    r0 = MCW_SQRT(n0);
+    r1 = MCW_SQRT(n1);
+    r2 = MCW_SQRT(n2);
+    /* |p0| |p1| |p2| with one square root (1.75 ulp instead of 3.25), unless it underflows */
+    r012 = n0 * (n1 * n2);
+    r012 = r012 >= MCW__MIN_NORMAL ? MCW_SQRT(r012) : r0 * (r1 * r2);
+    e1 = MCW_FN(mcw__sub3)(p1, p0);
+    e2 = MCW_FN(mcw__sub3)(p2, p0);
+    trip = MCW_FN(mcw__dot3_acc)(p0, MCW_FN(mcw__cross3_acc)(e1, e2));
+    a = MCW_FN(mcw__scale3)(p0, 1 / r0);
+    b = MCW_FN(mcw__scale3)(p1, 1 / r1);
+    c = MCW_FN(mcw__scale3)(p2, 1 / r2);
+    db = MCW_FN(mcw__unit_difference)(e1, p0, p1, a, r0, r1);
+    dc = MCW_FN(mcw__unit_difference)(e2, p0, p2, a, r0, r2);
+    dbc = MCW_FN(mcw__sub3)(dc, db); /* C - B */
+    t = trip / r012;
+    sgn = t < 0 ? MCW_R(-1.0) : MCW_R(1.0);
+    abs_t = MCW_FABS(t);
+    /* 1 + A.B = 2 - |dB|^2 / 2, or |A + B|^2 / 2 when B is nearer -A (no cancellation) */
+    {
+        MCW_VEC3 s_ab = MCW_FN(mcw__add3)(a, b);
+        MCW_T q_ab = MCW_FN(mcw_dot)(db, db);
+        a1 = q_ab <= 2 ? 2 - MCW_R(0.5) * q_ab : MCW_R(0.5) * MCW_FN(mcw_dot)(s_ab, s_ab);
+    }
+    e = -MCW_FN(mcw_dot)(dbc, dc); /* (B - C).(C - A) */
+    den = 2 * a1 + e;              /* 1 + A.B + A.C + B.C */
+    omega = 2 * MCW_ATAN2(abs_t, den);
+    out->a = a;
+    out->b = b;
+    out->db = db;
+    out->omega = omega;
+    out->inv_omega = 1 / omega;
+    out->half_turns = omega * MCW_INV_4PI;
+    out->inv_t = 1 / abs_t;
+    out->sgn = sgn;
+    /* edge normals: A x B = A x dB, B x C = A x (dC - dB) + dB x dC, C x A = dC x A */
+    n_ab = MCW_FN(mcw__cross3)(a, db);
+    n_bc = MCW_FN(mcw__add3)(MCW_FN(mcw__cross3)(a, dbc), MCW_FN(mcw__cross3)(db, dc));
+    n_ca = MCW_FN(mcw__cross3)(dc, a);
+    l_ab = MCW_FN(mcw__norm3)(n_ab); /* sin of the arcs AB, BC, CA */
+    l_bc = MCW_FN(mcw__norm3)(n_bc);
+    l_ca = MCW_FN(mcw__norm3)(n_ca);
+    out->n_ab = MCW_FN(mcw__scale3)(n_ab, sgn / l_ab);
+    out->n_bc = MCW_FN(mcw__scale3)(n_bc, sgn / l_bc);
+    out->n_ca = MCW_FN(mcw__scale3)(n_ca, sgn / l_ca);
+    /* the psi equation: tau = |T| / sin(b), beta = B.t_AC = dB.t_AC */
+    tau = abs_t / l_ca;
+    out->v_arc[0] = a;
+    out->t_arc[0] = MCW_FN(mcw__tangent)(a, dc);
+    out->vb[0] = MCW_FN(mcw__scale3)(db, MCW_R(-1.0));
+    out->ka_arc[0] = a1 / tau;
+    out->kb_arc[0] = MCW_FN(mcw_dot)(db, out->t_arc[0]) / tau; /* B.t_AC = (B - A).t_AC */
+    out->v_arc[1] = c;
+    out->t_arc[1] = MCW_FN(mcw__tangent)(c, MCW_FN(mcw__scale3)(dc, MCW_R(-1.0)));
+    out->vb[1] = dbc;
+    {
+        /* 1 + C.B, as 1 + A.B above */
+        MCW_VEC3 s_cb = MCW_FN(mcw__add3)(c, b);
+        MCW_T q_cb = MCW_FN(mcw_dot)(dbc, dbc);
+        MCW_T c1 = q_cb <= 2 ? 2 - MCW_R(0.5) * q_cb : MCW_R(0.5) * MCW_FN(mcw_dot)(s_cb, s_cb);
+        out->ka_arc[1] = c1 / tau;
+        out->kb_arc[1] = -MCW_FN(mcw_dot)(dbc, out->t_arc[1]) / tau; /* B.t_CA = (B - C).t_CA */
+    }
+    /* the arc direction at B: tangents towards A and C, the angles at A and at C */
+    out->tan_b[0] = MCW_FN(mcw__tangent)(b, MCW_FN(mcw__scale3)(db, MCW_R(-1.0)));
+    out->tan_b[1] = MCW_FN(mcw__tangent)(b, dbc);
+    out->across_b[0] = out->n_ab;
+    out->across_b[1] = out->n_bc;
+    out->sin_v[0] = abs_t / (l_ab * l_ca);
+    out->cos_v[0] = -MCW_FN(mcw_dot)(out->n_ab, out->n_ca);
+    out->sin_v[1] = abs_t / (l_bc * l_ca);
+    out->cos_v[1] = -MCW_FN(mcw_dot)(out->n_bc, out->n_ca);
+    out->kt[0] = MCW_R(0.25) * MCW_FN(mcw_dot)(db, db) * out->inv_t;
+    out->kt[1] = MCW_R(0.25) * MCW_FN(mcw_dot)(dbc, dbc) * out->inv_t;
+    /* the hemisphere test: all three vertices at least 1/16 of |m| along m = A + B + C */
+    l_max = l_ab > l_bc ? l_ab : l_bc;
+    l_max = l_ca > l_max ? l_ca : l_max;
+    m = MCW_FN(mcw__add3)(MCW_FN(mcw__add3)(a, b), c);
+    mm = MCW_FN(mcw__norm3)(m);
+    m_min = MCW_FN(mcw_dot)(m, a);
+    m_min = MCW_FN(mcw_dot)(m, b) < m_min ? MCW_FN(mcw_dot)(m, b) : m_min;
+    m_min = MCW_FN(mcw_dot)(m, c) < m_min ? MCW_FN(mcw_dot)(m, c) : m_min;
+    out->m = m_min > MCW_R(0.0625) * mm ? m : MCW_FN(mcw_make_vec3)(0, 0, 0);
+    /* validity: omega representable with a finite reciprocal and room below it for the
+     * scaled equations, and (without the hemisphere test) every height > 32 ulp of angle */
+    ok = ok && omega >= 16 * MCW__MIN_NORMAL && isfinite(out->inv_t) && isfinite(out->ka_arc[0]) &&
+         isfinite(out->kt[0]) && isfinite(out->kt[1]) &&
+         (m_min > MCW_R(0.0625) * mm || abs_t > 4 * MCW_SUPPORT_SLACK * l_max);
+    if (!ok) {
+        MCW_VEC3 nan3 = MCW_FN(mcw_make_vec3)(MCW_NAN, MCW_NAN, MCW_NAN);
+        int k;
+        out->a = out->b = out->db = nan3;
+        out->n_ab = out->n_bc = out->n_ca = out->m = nan3;
+        out->omega = out->inv_omega = out->half_turns = out->inv_t = out->sgn = MCW_NAN;
+        for (k = 0; k < 2; ++k) {
+            out->v_arc[k] = out->t_arc[k] = out->vb[k] = nan3;
+            out->ka_arc[k] = out->kb_arc[k] = MCW_NAN;
+            out->tan_b[k] = out->across_b[k] = nan3;
+            out->sin_v[k] = out->cos_v[k] = out->kt[k] = MCW_NAN;
+        }
+        return MCW_ERR_PARAM - MCW__PID_triangle;
+    }
+    return MCW_OK;
+}
+
+/* Validate the 9 batch values p0, p1, p2 and prepare the spherical triangle. */
+static inline int MCW_FN(mcw__param_triangle)(const MCW_T *in,
+                                              MCW_FN(mcw_spherical_triangle) *out) {
+    if (!in) return 1;
+    return MCW_FN(mcw_spherical_triangle_setup)(MCW_FN(mcw__load3)(in), MCW_FN(mcw__load3)(in + 3),
+                                                MCW_FN(mcw__load3)(in + 6), out) != MCW_OK;
+}
+
+/** Solid angle of a prepared spherical triangle (NaN if its setup failed). */
+static inline MCW_T MCW_FN(mcw_spherical_triangle_solid_angle)(MCW_FN(mcw_spherical_triangle) tri) {
+    return tri.omega;
+}
+
+/* C'' - A for the point C'' = cos(psi) A + sin(psi) t_AC of the arc AC, given psi / 2 as
+ * the direction of (x, y) (x > 0): sin(psi) = 2 x y / r^2, 1 - cos(psi) = 2 y^2 / r^2. */
+static inline MCW_VEC3 MCW_FN(mcw__sph_tri_arc)(MCW_T x, MCW_T y, MCW_VEC3 v, MCW_VEC3 tv) {
+    MCW_T r2 = x * x + y * y;
+    MCW_T f = r2 > 0 ? 2 / r2 : MCW_R(0.0);
+    return MCW_FN(mcw__sub3)(MCW_FN(mcw__scale3)(tv, f * x * y), MCW_FN(mcw__scale3)(v, f * y * y));
+}
+
+/* t_max = 1 - B.C'' and 2 - t_max = 1 + B.C'' from w = C'' - B, each from the shorter of
+ * the vectors C'' - B, C'' + B, the other by 2 - it (so the two add up to 2). */
+static inline void MCW_FN(mcw__sph_tri_tmax)(MCW_VEC3 w, MCW_FN(mcw_spherical_triangle) tri,
+                                             MCW_T *t_max, MCW_T *two_minus_t_max) {
+    MCW_VEC3 wp = MCW_FN(mcw__add3)(w, MCW_FN(mcw__scale3)(tri.b, 2)); /* C'' + B */
+    MCW_T tm = MCW_R(0.5) * MCW_FN(mcw_dot)(w, w), tp = MCW_R(0.5) * MCW_FN(mcw_dot)(wp, wp);
+    *t_max = tm <= 1 ? tm : 2 - tp;
+    *two_minus_t_max = tm <= 1 ? 2 - tm : tp;
+}
+
+/** Uniform direction in a spherical triangle (density per unit solid angle 1 / omega,
+ *  see mcw_square_to_spherical_triangle_pdf).  J. Arvo, "Stratified Sampling of
+ *  Spherical Triangles", SIGGRAPH 1995, in the form described above this struct: u.y
+ *  picks the sub-triangle A B C'' of solid angle u.y omega with C'' on the arc AC, u.x
+ *  the point on the arc from B to C'' with 1 - cos(angle to B) = u.x (1 - B.C'') (the
+ *  coordinates are swapped from Arvo's paper so that, as in every polar map here, u.x
+ *  is the distance from the map's pole: u.x = 0 gives B for every u.y).  Accurate to
+ *  an ulp or a few of 1 (the result is a unit vector in world coordinates) for triangles
+ *  of any size, 1e-8 sr and far below, in float32 and float64, and up to near 2 pi; a
+ *  triangle narrower than a few ulps of angle can only get rounded directions.  u is
+ *  clamped to [0, 1]; u = (0, any), (1, 0), (1, 1) give B, A, C.  The triangle comes
+ *  from mcw_spherical_triangle_setup. */
+static inline MCW_VEC3 MCW_FN(mcw_square_to_spherical_triangle)(MCW_VEC2 u,
+                                                                MCW_FN(mcw_spherical_triangle) tri) {
+    MCW_T u_arc = MCW_FN(mcw__clamp01)(u.x), u_area = MCW_FN(mcw__clamp01)(u.y);
+    int k = !(u_area <= MCW_R(0.5)); /* 1: the angle at B from the arc BC (NaN goes here) */
+    MCW_T v = k ? 1 - u_area : u_area;
+    MCW_T s1, c1, t_max, two_minus_t_max, t, sin_t, st, num, den, big, r;
+    MCW_VEC3 w, d, off;
+    /* sin, cos of half the smaller sub-triangle's solid angle, v omega / 2 */
+    MCW_FN(mcw_sincos_turns)(v * tri.half_turns, &s1, &c1);
+    /* C'' from V = A (or C): tan(psi / 2) = (1 + V.B) s1 / (tau c1 - beta s1), over tau */
+    w = MCW_FN(mcw__add3)(MCW_FN(mcw__sph_tri_arc)(c1 - tri.kb_arc[k] * s1, tri.ka_arc[k] * s1,
+                                                   tri.v_arc[k], tri.t_arc[k]),
+                          tri.vb[k]); /* C'' - B = (C'' - V) + (V - B) */
+    MCW_FN(mcw__sph_tri_tmax)(w, tri, &t_max, &two_minus_t_max);
+    t = u_arc * t_max;
+    sin_t = MCW_SQRT(t * (two_minus_t_max + (1 - u_arc) * t_max));
+    /* the arc direction d at B, at the angle phi from the arc BA (k = 0) or BC (k = 1):
+     * with V = A (or C), alpha the angle at V, c the arc VB and E' = v omega, tan(phi) =
+     * num / den, both divided by 2 |T| (O(1) for tiny triangles; num >= 0):
+     *   num = (sin(E'/2) / |T|) (sin(alpha) cos(E'/2) - cos(alpha) sin(E'/2))
+     *   den = sin(alpha) (sin^2(c/2) - sin^2(E'/2)) / |T| - (sin(E'/2) / |T|) cos(E'/2) cos(alpha) */
+    st = s1 * tri.inv_t;
+    num = st * (tri.sin_v[k] * c1 - tri.cos_v[k] * s1);
+    den = tri.sin_v[k] * (tri.kt[k] - st * s1) - st * c1 * tri.cos_v[k];
+    big = MCW_FABS(den) > num ? MCW_FABS(den) : num;
+    num = big > 0 ? num / big : MCW_R(0.0);
+    den = big > 0 ? den / big : MCW_R(1.0);
+    r = 1 / MCW_SQRT(num * num + den * den);
+    d = MCW_FN(mcw__add3)(MCW_FN(mcw__scale3)(tri.tan_b[k], den * r),
+                          MCW_FN(mcw__scale3)(tri.across_b[k], num * r));
+    off = MCW_FN(mcw__sub3)(MCW_FN(mcw__scale3)(d, sin_t), MCW_FN(mcw__scale3)(tri.b, t));
+    return MCW_FN(mcw__add3)(tri.b, off);
+}
+
+/** Density of mcw_square_to_spherical_triangle per unit solid angle: 1 / omega for
+ *  directions in the triangle, else 0.  Inside means on the inner side of each edge's
+ *  great circle to within an angular slack of 8 ulp of 1 (sin of the angle past the
+ *  circle <= 8 eps, measured from the vertex offsets w - A and w - B, so rounding of
+ *  the direction, ~eps absolute, never puts a sample outside) and, when the triangle
+ *  lies in the hemisphere about m = A + B + C (see the struct), w . m >= 0, which keeps
+ *  the slack from admitting the antipodal triangle of a tiny one.  w need not be unit. */
+static inline MCW_T MCW_FN(mcw_square_to_spherical_triangle_pdf)(MCW_VEC3 w,
+                                                                 MCW_FN(mcw_spherical_triangle) tri) {
+    MCW_VEC3 wa = MCW_FN(mcw__sub3)(w, tri.a);
+    MCW_VEC3 wb = MCW_FN(mcw__sub3)(wa, tri.db);
+    int inside = MCW_FN(mcw_dot)(wa, tri.n_ab) >= -MCW_SUPPORT_SLACK &&
+                 MCW_FN(mcw_dot)(wb, tri.n_bc) >= -MCW_SUPPORT_SLACK &&
+                 MCW_FN(mcw_dot)(wa, tri.n_ca) >= -MCW_SUPPORT_SLACK &&
+                 MCW_FN(mcw_dot)(w, tri.m) >= 0;
+    return inside ? tri.inv_omega : (tri.inv_omega == tri.inv_omega ? MCW_R(0.0) : MCW_NAN);
+}
+
+/** Inverse of mcw_square_to_spherical_triangle, u in [0, 1 - ulp]^2.  C'' is where the
+ *  great circle through B and w meets the arc AC: with N = B x w (from the offsets
+ *  w - B, w - A), tan(psi) = -A.N / t_AC.N; then u.y = E / omega with E the Van
+ *  Oosterom-Strackee solid angle of A B C'', tan(E / 2) = tau tan(psi/2) / (1 + A.B +
+ *  beta tan(psi/2)), and u.x = (1 - B.w) / (1 - B.C''), 1 - B.w = |(w - B) x B|^2 /
+ *  (1 + B.w) (no cancellation near B).  w should be unit; directions outside the
+ *  triangle clamp, and w = B (any u.y) gives (0, 0).  The inverse of a small triangle
+ *  is ill-conditioned in w: one ulp of 1 in w moves u by ~eps / h, h the angle from B
+ *  (u.y; the triangle's angular size for both coordinates). */
+static inline MCW_VEC2 MCW_FN(mcw_spherical_triangle_to_square)(MCW_VEC3 w,
+                                                                MCW_FN(mcw_spherical_triangle) tri) {
+    MCW_VEC3 wb = MCW_FN(mcw__sub3)(w, tri.b);   /* w - B */
+    MCW_VEC3 wa = MCW_FN(mcw__add3)(wb, tri.db); /* w - A */
+    /* B x w = (A + dB) x (A + wa) = A x wb + dB x wa;  A.(B x w) = A.(dB x wa) */
+    MCW_VEC3 n = MCW_FN(mcw__add3)(MCW_FN(mcw__cross3)(tri.a, wb), MCW_FN(mcw__cross3)(tri.db, wa));
+    /* C''.N = 0 and the winding give (cos psi, sin psi) ~ sgn(T) (-t_AC.N, A.N) */
+    MCW_T y = tri.sgn * MCW_FN(mcw_dot)(tri.a, MCW_FN(mcw__cross3)(tri.db, wa));
+    MCW_T x = -tri.sgn * MCW_FN(mcw_dot)(tri.t_arc[0], n);
+    MCW_T big, r, hx, u_area, t_max, two_minus_t_max, c, t, u_arc;
+    MCW_VEC3 xb;
+    /* scaled to O(1), so that no square underflows */
+    big = MCW_FABS(x) > MCW_FABS(y) ? MCW_FABS(x) : MCW_FABS(y);
+    x = big > 0 ? x / big : MCW_R(1.0);
+    y = big > 0 ? y / big : MCW_R(0.0);
+    r = MCW_SQRT(x * x + y * y);
+    /* tan(psi / 2) = y / (r + x): E / 2 = atan2(y, ka (r + x) + kb y) */
+    hx = r + x;
+    u_area = 2 * MCW_ATAN2(y, tri.ka_arc[0] * hx + tri.kb_arc[0] * y) * tri.inv_omega;
+    MCW_FN(mcw__sph_tri_tmax)(MCW_FN(mcw__sub3)(MCW_FN(mcw__sph_tri_arc)(hx, y, tri.a, tri.t_arc[0]), tri.db),
+                              tri, &t_max, &two_minus_t_max);
+    c = MCW_FN(mcw_dot)(w, tri.b);
+    xb = MCW_FN(mcw__cross3)(wb, tri.b);
+    t = c > 0 ? MCW_FN(mcw_dot)(xb, xb) / (1 + c) : 1 - c;
+    u_arc = t_max > 0 ? t / t_max : MCW_R(0.0);
+    (void)two_minus_t_max;
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(u_arc), MCW_FN(mcw__clamp_open)(u_area));
+}
+
+#undef MCW__FMA
+#undef MCW__ILOGB
+#undef MCW__LDEXP
+#undef MCW__MIN_NORMAL
