@@ -304,9 +304,9 @@ typedef struct MCW_FN(mcw_spherical_triangle) {
     MCW_T half_turns;    /* omega / (4 pi): half the solid angle, in turns */
     /* C'' measured from V = A (index 0, u.y <= 1/2) or from V = C (index 1, along the
      * arc CA, with the complementary sub-triangle C B C''): V, the unit tangent at V
-     * along the arc, (1 + V.B) / tau, (B.t_V) / tau, and V - B */
+     * along the arc, V - B, and cot(c/2) with c the arc VB */
     MCW_VEC3 v_arc[2], t_arc[2], vb[2];
-    MCW_T ka_arc[2], kb_arc[2];
+    MCW_T cot_half[2];
     MCW_T inv_t;         /* 1 / |T|, T = A.(B x C) */
     MCW_T sgn;           /* the sign of T: +1 for A, B, C counter-clockwise seen from outside */
     /* for the direction of the arc at B, measured from the arc BA (index 0, u.y <= 1/2)
@@ -353,7 +353,7 @@ static inline MCW_VEC3 MCW_FN(mcw__tangent)(MCW_VEC3 p, MCW_VEC3 d) {
 static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p2,
                                                        MCW_FN(mcw_spherical_triangle) *out) {
     MCW_T big, scale, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, a1, e, den, omega;
-    MCW_T l_ab, l_bc, l_ca, l_max, mm, m_min, tau;
+    MCW_T l_ab, l_bc, l_ca, l_max, mm, m_min;
     MCW_VEC3 e1, e2, a, b, c, db, dc, dbc, n_ab, n_bc, n_ca, m;
     int ok = MCW_FN(mcw__finite3)(p0) && MCW_FN(mcw__finite3)(p1) && MCW_FN(mcw__finite3)(p2);
     big = MCW_FN(mcw__max_abs3)(p0);
@@ -417,12 +417,10 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     out->n_bc = MCW_FN(mcw__scale3)(n_bc, sgn / l_bc);
     out->n_ca = MCW_FN(mcw__scale3)(n_ca, sgn / l_ca);
     /* the psi equation: tau = |T| / sin(b), beta = B.t_AC = dB.t_AC */
-    tau = abs_t / l_ca;
     out->v_arc[0] = a;
     out->t_arc[0] = MCW_FN(mcw__tangent)(a, dc);
     out->vb[0] = MCW_FN(mcw__scale3)(db, MCW_R(-1.0));
-    out->ka_arc[0] = a1 / tau;
-    out->kb_arc[0] = MCW_FN(mcw_dot)(db, out->t_arc[0]) / tau; /* B.t_AC = (B - A).t_AC */
+    out->cot_half[0] = a1 / l_ab; /* cot(c/2) = (1 + cos c) / sin c */
     out->v_arc[1] = c;
     out->t_arc[1] = MCW_FN(mcw__tangent)(c, MCW_FN(mcw__scale3)(dc, MCW_R(-1.0)));
     out->vb[1] = dbc;
@@ -431,8 +429,7 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
         MCW_VEC3 s_cb = MCW_FN(mcw__add3)(c, b);
         MCW_T q_cb = MCW_FN(mcw_dot)(dbc, dbc);
         MCW_T c1 = q_cb <= 2 ? 2 - MCW_R(0.5) * q_cb : MCW_R(0.5) * MCW_FN(mcw_dot)(s_cb, s_cb);
-        out->ka_arc[1] = c1 / tau;
-        out->kb_arc[1] = -MCW_FN(mcw_dot)(dbc, out->t_arc[1]) / tau; /* B.t_CA = (B - C).t_CA */
+        out->cot_half[1] = c1 / l_bc;
     }
     /* the arc direction at B: tangents towards A and C, the angles at A and at C */
     out->tan_b[0] = MCW_FN(mcw__tangent)(b, MCW_FN(mcw__scale3)(db, MCW_R(-1.0)));
@@ -456,7 +453,7 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     out->m = m_min > MCW_R(0.0625) * mm ? m : MCW_FN(mcw_make_vec3)(0, 0, 0);
     /* validity: omega representable with a finite reciprocal and room below it for the
      * scaled equations, and (without the hemisphere test) every height > 32 ulp of angle */
-    ok = ok && omega >= 16 * MCW__MIN_NORMAL && isfinite(out->inv_t) && isfinite(out->ka_arc[0]) &&
+    ok = ok && omega >= 16 * MCW__MIN_NORMAL && isfinite(out->inv_t) && isfinite(out->cot_half[0]) && isfinite(out->cot_half[1]) &&
          isfinite(out->kt[0]) && isfinite(out->kt[1]) &&
          (m_min > MCW_R(0.0625) * mm || abs_t > 4 * MCW_SUPPORT_SLACK * l_max);
     if (!ok) {
@@ -467,7 +464,7 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
         out->omega = out->inv_omega = out->half_turns = out->inv_t = out->sgn = MCW_NAN;
         for (k = 0; k < 2; ++k) {
             out->v_arc[k] = out->t_arc[k] = out->vb[k] = nan3;
-            out->ka_arc[k] = out->kb_arc[k] = MCW_NAN;
+            out->cot_half[k] = MCW_NAN;
             out->tan_b[k] = out->across_b[k] = nan3;
             out->sin_v[k] = out->cos_v[k] = out->kt[k] = MCW_NAN;
         }
@@ -524,13 +521,13 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_spherical_triangle)(MCW_VEC2 u,
     MCW_T u_arc = MCW_FN(mcw__clamp01)(u.x), u_area = MCW_FN(mcw__clamp01)(u.y);
     int k = !(u_area <= MCW_R(0.5)); /* 1: the angle at B from the arc BC (NaN goes here) */
     MCW_T v = k ? 1 - u_area : u_area;
-    MCW_T s1, c1, t_max, two_minus_t_max, t, sin_t, st, num, den, big, r;
+    MCW_T s1, c1, sd, t_max, two_minus_t_max, t, sin_t, st, num, den, big, r;
     MCW_VEC3 w, d, off;
     /* sin, cos of half the smaller sub-triangle's solid angle, v omega / 2 */
     MCW_FN(mcw_sincos_turns)(v * tri.half_turns, &s1, &c1);
-    /* C'' from V = A (or C): tan(psi / 2) = (1 + V.B) s1 / (tau c1 - beta s1), over tau */
-    w = MCW_FN(mcw__add3)(MCW_FN(mcw__sph_tri_arc)(c1 - tri.kb_arc[k] * s1, tri.ka_arc[k] * s1,
-                                                   tri.v_arc[k], tri.t_arc[k]),
+    sd = tri.sin_v[k] * c1 - tri.cos_v[k] * s1; /* sin(alpha - E'/2) > 0 */
+    /* C'' from V = A (or C): tan(psi / 2) = cot(c/2) sin(E'/2) / sin(alpha - E'/2) */
+    w = MCW_FN(mcw__add3)(MCW_FN(mcw__sph_tri_arc)(sd, tri.cot_half[k] * s1, tri.v_arc[k], tri.t_arc[k]),
                           tri.vb[k]); /* C'' - B = (C'' - V) + (V - B) */
     MCW_FN(mcw__sph_tri_tmax)(w, tri, &t_max, &two_minus_t_max);
     t = u_arc * t_max;
@@ -541,7 +538,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_spherical_triangle)(MCW_VEC2 u,
      *   num = (sin(E'/2) / |T|) (sin(alpha) cos(E'/2) - cos(alpha) sin(E'/2))
      *   den = sin(alpha) (sin^2(c/2) - sin^2(E'/2)) / |T| - (sin(E'/2) / |T|) cos(E'/2) cos(alpha) */
     st = s1 * tri.inv_t;
-    num = st * (tri.sin_v[k] * c1 - tri.cos_v[k] * s1);
+    num = st * sd;
     den = tri.sin_v[k] * (tri.kt[k] - st * s1) - st * c1 * tri.cos_v[k];
     big = MCW_FABS(den) > num ? MCW_FABS(den) : num;
     num = big > 0 ? num / big : MCW_R(0.0);
@@ -596,9 +593,10 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_triangle_to_square)(MCW_VEC3 w,
     x = big > 0 ? x / big : MCW_R(1.0);
     y = big > 0 ? y / big : MCW_R(0.0);
     r = MCW_SQRT(x * x + y * y);
-    /* tan(psi / 2) = y / (r + x): E / 2 = atan2(y, ka (r + x) + kb y) */
+    /* tan(psi / 2) = y / (r + x) = cot(c/2) sin(E/2) / sin(alpha - E/2) gives
+     * E / 2 = atan2(y sin(alpha), cot(c/2) (r + x) + y cos(alpha)) */
     hx = r + x;
-    u_area = 2 * MCW_ATAN2(y, tri.ka_arc[0] * hx + tri.kb_arc[0] * y) * tri.inv_omega;
+    u_area = 2 * MCW_ATAN2(y * tri.sin_v[0], tri.cot_half[0] * hx + y * tri.cos_v[0]) * tri.inv_omega;
     MCW_FN(mcw__sph_tri_tmax)(MCW_FN(mcw__sub3)(MCW_FN(mcw__sph_tri_arc)(hx, y, tri.a, tri.t_arc[0]), tri.db),
                               tri, &t_max, &two_minus_t_max);
     c = MCW_FN(mcw_dot)(w, tri.b);
