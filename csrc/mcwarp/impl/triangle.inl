@@ -93,6 +93,102 @@ static inline MCW_T MCW_FN(mcw__dot3_acc)(MCW_VEC3 a, MCW_VEC3 b) {
     return p + s;
 }
 
+/* a + b = *hi + *lo exactly (Knuth's TwoSum). */
+static inline void MCW_FN(mcw__two_sum)(MCW_T a, MCW_T b, MCW_T *hi, MCW_T *lo) {
+    MCW_T s = a + b, bb = s - a;
+    *hi = s;
+    *lo = (a - (s - bb)) + (b - bb);
+}
+
+/* Sum of n products a[i] b[i] as if computed in twice the working precision (Dot2, as
+ * mcw__dot3_acc), returned as hi + lo (hi the rounded result). */
+static inline MCW_T MCW_FN(mcw__dotn_dw)(const MCW_T *a, const MCW_T *b, int n, MCW_T *lo) {
+    MCW_T p = a[0] * b[0], s = MCW__FMA(a[0], b[0], -p), hi;
+    int i;
+    for (i = 1; i < n; ++i) {
+        MCW_T h = a[i] * b[i], r = MCW__FMA(a[i], b[i], -h), t, z;
+        MCW_FN(mcw__two_sum)(p, h, &t, &z);
+        s += z + r;
+        p = t;
+    }
+    MCW_FN(mcw__two_sum)(p, s, &hi, lo);
+    return hi;
+}
+static inline MCW_T MCW_FN(mcw__dotn_acc)(const MCW_T *a, const MCW_T *b, int n) {
+    MCW_T lo;
+    return MCW_FN(mcw__dotn_dw)(a, b, n, &lo);
+}
+
+/* Double-word numbers hi + lo (|lo| <= ulp(hi) / 2), for the setup's solid angle. */
+typedef struct MCW_FN(mcw__dw) { MCW_T hi, lo; } MCW_FN(mcw__dw);
+
+static inline MCW_FN(mcw__dw) MCW_FN(mcw__dw_make)(MCW_T hi, MCW_T lo) {
+    MCW_FN(mcw__dw) r;
+    MCW_FN(mcw__two_sum)(hi, lo, &r.hi, &r.lo);
+    return r;
+}
+static inline MCW_FN(mcw__dw) MCW_FN(mcw__dw_add)(MCW_FN(mcw__dw) a, MCW_FN(mcw__dw) b) {
+    MCW_T h, l;
+    MCW_FN(mcw__two_sum)(a.hi, b.hi, &h, &l);
+    return MCW_FN(mcw__dw_make)(h, l + (a.lo + b.lo));
+}
+static inline MCW_FN(mcw__dw) MCW_FN(mcw__dw_mul)(MCW_FN(mcw__dw) a, MCW_FN(mcw__dw) b) {
+    MCW_T p = a.hi * b.hi;
+    MCW_T e = MCW__FMA(a.hi, b.hi, -p) + (a.hi * b.lo + a.lo * b.hi);
+    return MCW_FN(mcw__dw_make)(p, e);
+}
+/* |p|^2 and |p| of a vector, as double-words (the root corrected by one Newton step). */
+static inline MCW_FN(mcw__dw) MCW_FN(mcw__dw_norm)(MCW_VEC3 p, MCW_FN(mcw__dw) *sq) {
+    MCW_T v[3], lo, h;
+    MCW_FN(mcw__dw) r;
+    v[0] = p.x; v[1] = p.y; v[2] = p.z;
+    h = MCW_FN(mcw__dotn_dw)(v, v, 3, &lo);
+    sq->hi = h;
+    sq->lo = lo;
+    r.hi = MCW_SQRT(h);
+    r.lo = r.hi > 0 ? (MCW__FMA(-r.hi, r.hi, h) + lo) / (2 * r.hi) : MCW_R(0.0);
+    return MCW_FN(mcw__dw_make)(r.hi, r.lo);
+}
+static inline MCW_FN(mcw__dw) MCW_FN(mcw__dw_dot)(MCW_VEC3 a, MCW_VEC3 b) {
+    MCW_T u[3], v[3];
+    MCW_FN(mcw__dw) r;
+    u[0] = a.x; u[1] = a.y; u[2] = a.z;
+    v[0] = b.x; v[1] = b.y; v[2] = b.z;
+    r.hi = MCW_FN(mcw__dotn_dw)(u, v, 3, &r.lo);
+    return r;
+}
+
+/* The triple product p0 . ((p1 - p0) x (p2 - p0)) of exact inputs, to a few ulps of the
+ * result however small it is (slivers; planes through near the origin): the edges as
+ * unevaluated sums hi + lo (TwoSum), each cross-product component as a sum of exact
+ * fma products plus the (first-order) lo terms, then one Dot2 over the six terms. */
+static inline MCW_T MCW_FN(mcw__triple_acc)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p2) {
+    MCW_T eh[2][3], el[2][3], a[6], b[6], q0[3];
+    int i;
+    q0[0] = p0.x; q0[1] = p0.y; q0[2] = p0.z;
+    MCW_FN(mcw__two_sum)(p1.x, -p0.x, &eh[0][0], &el[0][0]);
+    MCW_FN(mcw__two_sum)(p1.y, -p0.y, &eh[0][1], &el[0][1]);
+    MCW_FN(mcw__two_sum)(p1.z, -p0.z, &eh[0][2], &el[0][2]);
+    MCW_FN(mcw__two_sum)(p2.x, -p0.x, &eh[1][0], &el[1][0]);
+    MCW_FN(mcw__two_sum)(p2.y, -p0.y, &eh[1][1], &el[1][1]);
+    MCW_FN(mcw__two_sum)(p2.z, -p0.z, &eh[1][2], &el[1][2]);
+    for (i = 0; i < 3; ++i) {
+        int j = (i + 1) % 3, k = (i + 2) % 3;
+        /* n_i = e1_j e2_k - e1_k e2_j */
+        MCW_T x1 = eh[0][j] * eh[1][k], r1 = MCW__FMA(eh[0][j], eh[1][k], -x1);
+        MCW_T x2 = eh[0][k] * eh[1][j], r2 = MCW__FMA(eh[0][k], eh[1][j], -x2);
+        MCW_T hi, lo;
+        MCW_FN(mcw__two_sum)(x1, -x2, &hi, &lo);
+        lo += (r1 - r2) + ((eh[0][j] * el[1][k] + el[0][j] * eh[1][k]) -
+                           (eh[0][k] * el[1][j] + el[0][k] * eh[1][j]));
+        a[i] = q0[i];
+        b[i] = hi;
+        a[i + 3] = q0[i];
+        b[i + 3] = lo;
+    }
+    return MCW_FN(mcw__dotn_acc)(a, b, 6);
+}
+
 /* ================================================================== planar triangles */
 
 /** Uniform point of the reference triangle b0, b1 >= 0, b0 + b1 <= 1, as barycentrics
@@ -318,11 +414,15 @@ typedef struct MCW_FN(mcw_spherical_triangle) {
 } MCW_FN(mcw_spherical_triangle);
 
 /* B - A for unit A = p0 / r0, B = p1 / r1, from e = p1 - p0 without cancellation:
- * (e - A (r1 - r0)) / r1 with r1 - r0 = e . (p0 + p1) / (r0 + r1). */
+ * (e - A dr) / r1 = (e - B dr) / r0 with dr = r1 - r0 = e . (p0 + p1) / (r0 + r1), divided
+ * by the larger radius, so that the error is ~eps |e| / max(r0, r1) <= 2 eps absolute and
+ * relative to |B - A| for nearby vertices (a tiny triangle). */
 static inline MCW_VEC3 MCW_FN(mcw__unit_difference)(MCW_VEC3 e, MCW_VEC3 p0, MCW_VEC3 p1,
-                                                    MCW_VEC3 a, MCW_T r0, MCW_T r1) {
+                                                    MCW_VEC3 a, MCW_VEC3 b, MCW_T r0, MCW_T r1) {
     MCW_T dr = MCW_FN(mcw_dot)(e, MCW_FN(mcw__add3)(p0, p1)) / (r0 + r1);
-    return MCW_FN(mcw__scale3)(MCW_FN(mcw__sub3)(e, MCW_FN(mcw__scale3)(a, dr)), 1 / r1);
+    int far1 = r1 >= r0;
+    MCW_VEC3 base = far1 ? a : b;
+    return MCW_FN(mcw__scale3)(MCW_FN(mcw__sub3)(e, MCW_FN(mcw__scale3)(base, dr)), 1 / (far1 ? r1 : r0));
 }
 
 /* The unit tangent at the unit vector p along the great circle towards p + d:
@@ -352,7 +452,7 @@ static inline MCW_VEC3 MCW_FN(mcw__tangent)(MCW_VEC3 p, MCW_VEC3 d) {
  *  could not separate from its antipode.  Both windings are accepted. */
 static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p2,
                                                        MCW_FN(mcw_spherical_triangle) *out) {
-    MCW_T big, scale, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, a1, e, den, omega;
+    MCW_T big, scale, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, a1, vos_den, omega;
     MCW_T l_ab, l_bc, l_ca, l_max, mm, m_min;
     MCW_VEC3 e1, e2, a, b, c, db, dc, dbc, n_ab, n_bc, n_ca, m;
     int ok = MCW_FN(mcw__finite3)(p0) && MCW_FN(mcw__finite3)(p1) && MCW_FN(mcw__finite3)(p2);
@@ -367,24 +467,37 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
         p1 = MCW_FN(mcw__scale3)(p1, scale);
         p2 = MCW_FN(mcw__scale3)(p2, scale);
     }
-    n0 = MCW_FN(mcw__dot3_acc)(p0, p0);
-    n1 = MCW_FN(mcw__dot3_acc)(p1, p1);
-    n2 = MCW_FN(mcw__dot3_acc)(p2, p2);
+    {
+        /* Van Oosterom-Strackee's denominator
+         *   D = |p0||p1||p2| + (p0.p1)|p2| + (p0.p2)|p1| + (p1.p2)|p0|
+         * in double-word arithmetic: its terms cancel for triangles with long edges */
+        MCW_FN(mcw__dw) q0, q1, q2, s0, s1, s2, r12, d;
+        s0 = MCW_FN(mcw__dw_norm)(p0, &q0);
+        s1 = MCW_FN(mcw__dw_norm)(p1, &q1);
+        s2 = MCW_FN(mcw__dw_norm)(p2, &q2);
+        r12 = MCW_FN(mcw__dw_mul)(s1, s2);
+        d = MCW_FN(mcw__dw_mul)(s0, r12);
+        r012 = d.hi;
+        d = MCW_FN(mcw__dw_add)(d, MCW_FN(mcw__dw_mul)(MCW_FN(mcw__dw_dot)(p0, p1), s2));
+        d = MCW_FN(mcw__dw_add)(d, MCW_FN(mcw__dw_mul)(MCW_FN(mcw__dw_dot)(p0, p2), s1));
+        d = MCW_FN(mcw__dw_add)(d, MCW_FN(mcw__dw_mul)(MCW_FN(mcw__dw_dot)(p1, p2), s0));
+        vos_den = d.hi + d.lo;
+        n0 = q0.hi;
+        n1 = q1.hi;
+        n2 = q2.hi;
+        r0 = s0.hi;
+        r1 = s1.hi;
+        r2 = s2.hi;
+    }
     ok = ok && n0 >= MCW__MIN_NORMAL && n1 >= MCW__MIN_NORMAL && n2 >= MCW__MIN_NORMAL;
-    r0 = MCW_SQRT(n0);
-    r1 = MCW_SQRT(n1);
-    r2 = MCW_SQRT(n2);
-    /* |p0| |p1| |p2| with one square root (1.75 ulp instead of 3.25), unless it underflows */
-    r012 = n0 * (n1 * n2);
-    r012 = r012 >= MCW__MIN_NORMAL ? MCW_SQRT(r012) : r0 * (r1 * r2);
     e1 = MCW_FN(mcw__sub3)(p1, p0);
     e2 = MCW_FN(mcw__sub3)(p2, p0);
-    trip = MCW_FN(mcw__dot3_acc)(p0, MCW_FN(mcw__cross3_acc)(e1, e2));
+    trip = MCW_FN(mcw__triple_acc)(p0, p1, p2);
     a = MCW_FN(mcw__scale3)(p0, 1 / r0);
     b = MCW_FN(mcw__scale3)(p1, 1 / r1);
     c = MCW_FN(mcw__scale3)(p2, 1 / r2);
-    db = MCW_FN(mcw__unit_difference)(e1, p0, p1, a, r0, r1);
-    dc = MCW_FN(mcw__unit_difference)(e2, p0, p2, a, r0, r2);
+    db = MCW_FN(mcw__unit_difference)(e1, p0, p1, a, b, r0, r1);
+    dc = MCW_FN(mcw__unit_difference)(e2, p0, p2, a, c, r0, r2);
     dbc = MCW_FN(mcw__sub3)(dc, db); /* C - B */
     t = trip / r012;
     sgn = t < 0 ? MCW_R(-1.0) : MCW_R(1.0);
@@ -395,9 +508,7 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
         MCW_T q_ab = MCW_FN(mcw_dot)(db, db);
         a1 = q_ab <= 2 ? 2 - MCW_R(0.5) * q_ab : MCW_R(0.5) * MCW_FN(mcw_dot)(s_ab, s_ab);
     }
-    e = -MCW_FN(mcw_dot)(dbc, dc); /* (B - C).(C - A) */
-    den = 2 * a1 + e;              /* 1 + A.B + A.C + B.C */
-    omega = 2 * MCW_ATAN2(abs_t, den);
+    omega = 2 * MCW_ATAN2(MCW_FABS(trip), vos_den);
     out->a = a;
     out->b = b;
     out->db = db;
