@@ -425,13 +425,6 @@ static inline MCW_VEC3 MCW_FN(mcw__unit_difference)(MCW_VEC3 e, MCW_VEC3 p0, MCW
     return MCW_FN(mcw__scale3)(MCW_FN(mcw__sub3)(e, MCW_FN(mcw__scale3)(base, dr)), 1 / (far1 ? r1 : r0));
 }
 
-/* The unit tangent at the unit vector p along the great circle towards p + d:
- * (p + d) - ((p + d).p) p = d + (|d|^2 / 2) p for unit p and p + d. */
-static inline MCW_VEC3 MCW_FN(mcw__tangent)(MCW_VEC3 p, MCW_VEC3 d) {
-    MCW_VEC3 t = MCW_FN(mcw__add3)(d, MCW_FN(mcw__scale3)(p, MCW_R(0.5) * MCW_FN(mcw_dot)(d, d)));
-    return MCW_FN(mcw__scale3)(t, 1 / MCW_FN(mcw__norm3)(t));
-}
-
 /** Prepare a spherical triangle: the triangle with vertices p0, p1, p2 (need not be unit:
  *  the shading point is the origin, so pass the light's vertices minus the shading
  *  point) as seen from the origin.  Solid angle by J. Van Oosterom, J. Strackee, "The
@@ -452,7 +445,7 @@ static inline MCW_VEC3 MCW_FN(mcw__tangent)(MCW_VEC3 p, MCW_VEC3 d) {
  *  could not separate from its antipode.  Both windings are accepted. */
 static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p2,
                                                        MCW_FN(mcw_spherical_triangle) *out) {
-    MCW_T big, scale, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, a1, vos_den, omega;
+    MCW_T big, scale, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, vos_den, omega;
     MCW_T l_ab, l_bc, l_ca, l_max, mm, m_min;
     MCW_VEC3 e1, e2, a, b, c, db, dc, dbc, n_ab, n_bc, n_ca, m;
     int ok = MCW_FN(mcw__finite3)(p0) && MCW_FN(mcw__finite3)(p1) && MCW_FN(mcw__finite3)(p2);
@@ -502,12 +495,6 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     t = trip / r012;
     sgn = t < 0 ? MCW_R(-1.0) : MCW_R(1.0);
     abs_t = MCW_FABS(t);
-    /* 1 + A.B = 2 - |dB|^2 / 2, or |A + B|^2 / 2 when B is nearer -A (no cancellation) */
-    {
-        MCW_VEC3 s_ab = MCW_FN(mcw__add3)(a, b);
-        MCW_T q_ab = MCW_FN(mcw_dot)(db, db);
-        a1 = q_ab <= 2 ? 2 - MCW_R(0.5) * q_ab : MCW_R(0.5) * MCW_FN(mcw_dot)(s_ab, s_ab);
-    }
     omega = 2 * MCW_ATAN2(MCW_FABS(trip), vos_den);
     out->a = a;
     out->b = b;
@@ -517,42 +504,47 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     out->half_turns = omega * MCW_INV_4PI;
     out->inv_t = 1 / abs_t;
     out->sgn = sgn;
-    /* edge normals: A x B = A x dB, B x C = A x (dC - dB) + dB x dC, C x A = dC x A */
-    n_ab = MCW_FN(mcw__cross3)(a, db);
-    n_bc = MCW_FN(mcw__add3)(MCW_FN(mcw__cross3)(a, dbc), MCW_FN(mcw__cross3)(db, dc));
-    n_ca = MCW_FN(mcw__cross3)(dc, a);
-    l_ab = MCW_FN(mcw__norm3)(n_ab); /* sin of the arcs AB, BC, CA */
+    /* Edge normals from fma-compensated cross products of the (exact, scaled) vertices:
+     * accurate to an ulp for tiny triangles and for edges near 180 degrees alike, where
+     * A x dB from the rounded unit A would carry eps / sin(edge) of direction error.
+     * l_xy = |X x Y| = sin of the arc XY. */
+    n_ab = MCW_FN(mcw__cross3_acc)(p0, p1);
+    n_bc = MCW_FN(mcw__cross3_acc)(p1, p2);
+    n_ca = MCW_FN(mcw__cross3_acc)(p2, p0);
+    l_ab = MCW_FN(mcw__norm3)(n_ab);
     l_bc = MCW_FN(mcw__norm3)(n_bc);
     l_ca = MCW_FN(mcw__norm3)(n_ca);
     out->n_ab = MCW_FN(mcw__scale3)(n_ab, sgn / l_ab);
     out->n_bc = MCW_FN(mcw__scale3)(n_bc, sgn / l_bc);
     out->n_ca = MCW_FN(mcw__scale3)(n_ca, sgn / l_ca);
-    /* the psi equation: tau = |T| / sin(b), beta = B.t_AC = dB.t_AC */
-    out->v_arc[0] = a;
-    out->t_arc[0] = MCW_FN(mcw__tangent)(a, dc);
-    out->vb[0] = MCW_FN(mcw__scale3)(db, MCW_R(-1.0));
-    out->cot_half[0] = a1 / l_ab; /* cot(c/2) = (1 + cos c) / sin c */
-    out->v_arc[1] = c;
-    out->t_arc[1] = MCW_FN(mcw__tangent)(c, MCW_FN(mcw__scale3)(dc, MCW_R(-1.0)));
-    out->vb[1] = dbc;
+    l_ab = l_ab / (r0 * r1);
+    l_bc = l_bc / (r1 * r2);
+    l_ca = l_ca / (r2 * r0);
     {
-        /* 1 + C.B, as 1 + A.B above */
-        MCW_VEC3 s_cb = MCW_FN(mcw__add3)(c, b);
-        MCW_T q_cb = MCW_FN(mcw_dot)(dbc, dbc);
-        MCW_T c1 = q_cb <= 2 ? 2 - MCW_R(0.5) * q_cb : MCW_R(0.5) * MCW_FN(mcw_dot)(s_cb, s_cb);
-        out->cot_half[1] = c1 / l_bc;
+        MCW_T q_ab = MCW_FN(mcw_dot)(db, db), q_bc = MCW_FN(mcw_dot)(dbc, dbc);
+        /* the tangents along the arcs, from the normals: towards C at A, towards A at C,
+         * towards A and towards C at B (unit, orthogonal to an ulp) */
+        out->v_arc[0] = a;
+        out->t_arc[0] = MCW_FN(mcw__scale3)(MCW_FN(mcw__cross3)(a, out->n_ca), sgn);
+        out->vb[0] = MCW_FN(mcw__scale3)(db, MCW_R(-1.0));
+        out->v_arc[1] = c;
+        out->t_arc[1] = MCW_FN(mcw__scale3)(MCW_FN(mcw__cross3)(c, out->n_ca), -sgn);
+        out->vb[1] = dbc;
+        out->tan_b[0] = MCW_FN(mcw__scale3)(MCW_FN(mcw__cross3)(b, out->n_ab), sgn);
+        out->tan_b[1] = MCW_FN(mcw__scale3)(MCW_FN(mcw__cross3)(out->n_bc, b), sgn);
+        out->across_b[0] = out->n_ab;
+        out->across_b[1] = out->n_bc;
+        /* cot(c/2) = sin c / (1 - cos c) = 2 sin c / |dB|^2 for the arcs AB and CB */
+        out->cot_half[0] = 2 * l_ab / q_ab;
+        out->cot_half[1] = 2 * l_bc / q_bc;
+        /* the angles at A and at C: sin from |T|, cos from the normals */
+        out->sin_v[0] = abs_t / (l_ab * l_ca);
+        out->cos_v[0] = -MCW_FN(mcw_dot)(out->n_ab, out->n_ca);
+        out->sin_v[1] = abs_t / (l_bc * l_ca);
+        out->cos_v[1] = -MCW_FN(mcw_dot)(out->n_bc, out->n_ca);
+        out->kt[0] = MCW_R(0.25) * q_ab * out->inv_t;
+        out->kt[1] = MCW_R(0.25) * q_bc * out->inv_t;
     }
-    /* the arc direction at B: tangents towards A and C, the angles at A and at C */
-    out->tan_b[0] = MCW_FN(mcw__tangent)(b, MCW_FN(mcw__scale3)(db, MCW_R(-1.0)));
-    out->tan_b[1] = MCW_FN(mcw__tangent)(b, dbc);
-    out->across_b[0] = out->n_ab;
-    out->across_b[1] = out->n_bc;
-    out->sin_v[0] = abs_t / (l_ab * l_ca);
-    out->cos_v[0] = -MCW_FN(mcw_dot)(out->n_ab, out->n_ca);
-    out->sin_v[1] = abs_t / (l_bc * l_ca);
-    out->cos_v[1] = -MCW_FN(mcw_dot)(out->n_bc, out->n_ca);
-    out->kt[0] = MCW_R(0.25) * MCW_FN(mcw_dot)(db, db) * out->inv_t;
-    out->kt[1] = MCW_R(0.25) * MCW_FN(mcw_dot)(dbc, dbc) * out->inv_t;
     /* the hemisphere test: all three vertices at least 1/16 of |m| along m = A + B + C */
     l_max = l_ab > l_bc ? l_ab : l_bc;
     l_max = l_ca > l_max ? l_ca : l_max;
@@ -563,10 +555,10 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     m_min = MCW_FN(mcw_dot)(m, c) < m_min ? MCW_FN(mcw_dot)(m, c) : m_min;
     out->m = m_min > MCW_R(0.0625) * mm ? m : MCW_FN(mcw_make_vec3)(0, 0, 0);
     /* validity: omega representable with a finite reciprocal and room below it for the
-     * scaled equations, and (without the hemisphere test) every height > 32 ulp of angle */
-    ok = ok && omega >= 16 * MCW__MIN_NORMAL && isfinite(out->inv_t) && isfinite(out->cot_half[0]) && isfinite(out->cot_half[1]) &&
-         isfinite(out->kt[0]) && isfinite(out->kt[1]) &&
-         (m_min > MCW_R(0.0625) * mm || abs_t > 4 * MCW_SUPPORT_SLACK * l_max);
+     * scaled equations, and, without the hemisphere test, every height above 4 slacks */
+    ok = ok && omega >= 16 * MCW__MIN_NORMAL && isfinite(out->inv_t) &&
+         isfinite(out->cot_half[0]) && isfinite(out->cot_half[1]) && isfinite(out->kt[0]) &&
+         isfinite(out->kt[1]) && (m_min > MCW_R(0.0625) * mm || abs_t > 4 * MCW_SUPPORT_SLACK * l_max);
     if (!ok) {
         MCW_VEC3 nan3 = MCW_FN(mcw_make_vec3)(MCW_NAN, MCW_NAN, MCW_NAN);
         int k;
