@@ -447,7 +447,7 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
                                                        MCW_FN(mcw_spherical_triangle) *out) {
     MCW_T big, scale, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, vos_den, omega;
     MCW_T l_ab, l_bc, l_ca, l_max, mm, m_min;
-    MCW_VEC3 e1, e2, a, b, c, db, dc, dbc, n_ab, n_bc, n_ca, m;
+    MCW_VEC3 e1, a, b, c, db, dbc, n_ab, n_bc, n_ca, m;
     int ok = MCW_FN(mcw__finite3)(p0) && MCW_FN(mcw__finite3)(p1) && MCW_FN(mcw__finite3)(p2);
     big = MCW_FN(mcw__max_abs3)(p0);
     big = MCW_FN(mcw__max_abs3)(p1) > big ? MCW_FN(mcw__max_abs3)(p1) : big;
@@ -484,14 +484,14 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     }
     ok = ok && n0 >= MCW__MIN_NORMAL && n1 >= MCW__MIN_NORMAL && n2 >= MCW__MIN_NORMAL;
     e1 = MCW_FN(mcw__sub3)(p1, p0);
-    e2 = MCW_FN(mcw__sub3)(p2, p0);
     trip = MCW_FN(mcw__triple_acc)(p0, p1, p2);
     a = MCW_FN(mcw__scale3)(p0, 1 / r0);
     b = MCW_FN(mcw__scale3)(p1, 1 / r1);
     c = MCW_FN(mcw__scale3)(p2, 1 / r2);
     db = MCW_FN(mcw__unit_difference)(e1, p0, p1, a, b, r0, r1);
-    dc = MCW_FN(mcw__unit_difference)(e2, p0, p2, a, c, r0, r2);
-    dbc = MCW_FN(mcw__sub3)(dc, db); /* C - B */
+    /* C - B from p2 - p1 (not dC - dB, which loses the relative precision of a short
+     * edge BC far from A) */
+    dbc = MCW_FN(mcw__unit_difference)(MCW_FN(mcw__sub3)(p2, p1), p1, p2, b, c, r1, r2);
     t = trip / r012;
     sgn = t < 0 ? MCW_R(-1.0) : MCW_R(1.0);
     abs_t = MCW_FABS(t);
