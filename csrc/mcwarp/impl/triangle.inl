@@ -671,43 +671,56 @@ static inline MCW_T MCW_FN(mcw_square_to_spherical_triangle_pdf)(MCW_VEC3 w,
     return inside ? tri.inv_omega : (tri.inv_omega == tri.inv_omega ? MCW_R(0.0) : MCW_NAN);
 }
 
-/** Inverse of mcw_square_to_spherical_triangle, u in [0, 1 - ulp]^2.  C'' is where the
- *  great circle through B and w meets the arc AC: with N = B x w (from the offsets
- *  w - B, w - A), tan(psi) = -A.N / t_AC.N; then u.y = E / omega with E the Van
- *  Oosterom-Strackee solid angle of A B C'', tan(E / 2) = tau tan(psi/2) / (1 + A.B +
- *  beta tan(psi/2)), and u.x = (1 - B.w) / (1 - B.C''), 1 - B.w = |(w - B) x B|^2 /
- *  (1 + B.w) (no cancellation near B).  w should be unit; directions outside the
- *  triangle clamp, and w = B (any u.y) gives (0, 0).  The inverse of a small triangle
- *  is ill-conditioned in w: one ulp of 1 in w moves u by ~eps / h, h the angle from B
- *  (u.y; the triangle's angular size for both coordinates). */
-static inline MCW_VEC2 MCW_FN(mcw_spherical_triangle_to_square)(MCW_VEC3 w,
-                                                                MCW_FN(mcw_spherical_triangle) tri) {
-    MCW_VEC3 wb = MCW_FN(mcw__sub3)(w, tri.b);   /* w - B */
-    MCW_VEC3 wa = MCW_FN(mcw__add3)(wb, tri.db); /* w - A */
-    /* B x w = (A + dB) x (A + wa) = A x wb + dB x wa;  A.(B x w) = A.(dB x wa) */
-    MCW_VEC3 n = MCW_FN(mcw__add3)(MCW_FN(mcw__cross3)(tri.a, wb), MCW_FN(mcw__cross3)(tri.db, wa));
-    /* C''.N = 0 and the winding give (cos psi, sin psi) ~ sgn(T) (-t_AC.N, A.N) */
-    MCW_T y = tri.sgn * MCW_FN(mcw_dot)(tri.a, MCW_FN(mcw__cross3)(tri.db, wa));
-    MCW_T x = -tri.sgn * MCW_FN(mcw_dot)(tri.t_arc[0], n);
-    MCW_T big, r, hx, u_area, t_max, two_minus_t_max, c, t, u_arc;
-    MCW_VEC3 xb;
+/* The solid angle E of the sub-triangle V B C'' (V = A for k = 0, C for k = 1) whose
+ * third vertex C'' = cos(psi) V + sin(psi) t_V lies on the great circle of B and w,
+ * N = B x w, with the oriented (cos psi, sin psi) ~ (x, y) (see the inverse).  Returns
+ * E / omega; *ca receives C'' - V. */
+static inline MCW_T MCW_FN(mcw__sph_tri_area)(MCW_T x, MCW_T y, int k,
+                                              MCW_FN(mcw_spherical_triangle) tri, MCW_VEC3 *cv) {
+    MCW_T big = MCW_FABS(x) > MCW_FABS(y) ? MCW_FABS(x) : MCW_FABS(y), r, hx;
     /* scaled to O(1), so that no square underflows */
-    big = MCW_FABS(x) > MCW_FABS(y) ? MCW_FABS(x) : MCW_FABS(y);
     x = big > 0 ? x / big : MCW_R(1.0);
     y = big > 0 ? y / big : MCW_R(0.0);
     r = MCW_SQRT(x * x + y * y);
-    /* tan(psi / 2) = y / (r + x) = cot(c/2) sin(E/2) / sin(alpha - E/2) gives
-     * E / 2 = atan2(y sin(alpha), cot(c/2) (r + x) + y cos(alpha)) */
+    /* tan(psi / 2) = y / (r + x) = cot(c/2) sin(E/2) / sin(alpha - E/2) (c the arc VB,
+     * alpha the angle at V) gives E / 2 = atan2(y sin(alpha), cot(c/2) (r + x) + y cos(alpha)) */
     hx = r + x;
-    u_area = 2 * MCW_ATAN2(y * tri.sin_v[0], tri.cot_half[0] * hx + y * tri.cos_v[0]) * tri.inv_omega;
-    MCW_FN(mcw__sph_tri_tmax)(MCW_FN(mcw__sub3)(MCW_FN(mcw__sph_tri_arc)(hx, y, tri.a, tri.t_arc[0]), tri.db),
-                              tri, &t_max, &two_minus_t_max);
+    *cv = MCW_FN(mcw__sph_tri_arc)(hx, y, tri.v_arc[k], tri.t_arc[k]);
+    return 2 * MCW_ATAN2(y * tri.sin_v[k], tri.cot_half[k] * hx + y * tri.cos_v[k]) * tri.inv_omega;
+}
+
+/** Inverse of mcw_square_to_spherical_triangle, u in [0, 1 - ulp]^2.  C'' is where the
+ *  great circle through B and w meets the arc AC: with N = B x (w - B), C''.N = 0 gives
+ *  tan(psi) = -A.N / t_AC.N (A.N = -(B - A).N); then u.y = E / omega with E the solid
+ *  angle of A B C'' (tan(psi/2) tan(c/2) sin(alpha - E/2) = sin(E/2)), and u.x =
+ *  (1 - B.w) / (1 - B.C''), 1 - B.w = |(w - B) x B|^2 / (1 + B.w) (no cancellation near
+ *  B).  For u.y > 1/2 the same from C, with the complementary sub-triangle C B C'', so
+ *  that C'' - B keeps its relative precision when B and C are close.  w should be unit;
+ *  directions outside the triangle clamp, and w = B (any u.y) gives (0, 0).  The
+ *  inverse of a small triangle is ill-conditioned in w: one ulp of 1 in w moves u by
+ *  ~eps / h, h the angle from B (u.y; the triangle's angular size for both). */
+static inline MCW_VEC2 MCW_FN(mcw_spherical_triangle_to_square)(MCW_VEC3 w,
+                                                                MCW_FN(mcw_spherical_triangle) tri) {
+    MCW_VEC3 wb = MCW_FN(mcw__sub3)(w, tri.b); /* w - B */
+    MCW_VEC3 n = MCW_FN(mcw__cross3)(tri.b, wb);
+    /* C''.N = 0 and the winding: (cos psi, sin psi) ~ sgn (-t_AC.N, A.N) from A, and
+     * ~ sgn (t_CA.N, -C.N) from C, with A.N = (A - B).N, C.N = (C - B).N */
+    MCW_T x0 = -tri.sgn * MCW_FN(mcw_dot)(tri.t_arc[0], n), y0 = tri.sgn * MCW_FN(mcw_dot)(tri.vb[0], n);
+    MCW_T x1 = tri.sgn * MCW_FN(mcw_dot)(tri.t_arc[1], n), y1 = -tri.sgn * MCW_FN(mcw_dot)(tri.vb[1], n);
+    MCW_VEC3 c0, c1, cb;
+    MCW_T e0 = MCW_FN(mcw__sph_tri_area)(x0, y0, 0, tri, &c0);
+    MCW_T e1 = MCW_FN(mcw__sph_tri_area)(x1, y1, 1, tri, &c1);
+    int k = !(e0 <= MCW_R(0.5));
+    MCW_T u_area = k ? 1 - e1 : e0, t_max, two_minus_t_max, c, t;
+    MCW_VEC3 xb;
+    cb = MCW_FN(mcw__add3)(k ? c1 : c0, tri.vb[k]); /* C'' - B = (C'' - V) + (V - B) */
+    MCW_FN(mcw__sph_tri_tmax)(cb, tri, &t_max, &two_minus_t_max);
+    (void)two_minus_t_max;
     c = MCW_FN(mcw_dot)(w, tri.b);
     xb = MCW_FN(mcw__cross3)(wb, tri.b);
     t = c > 0 ? MCW_FN(mcw_dot)(xb, xb) / (1 + c) : 1 - c;
-    u_arc = t_max > 0 ? t / t_max : MCW_R(0.0);
-    (void)two_minus_t_max;
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(u_arc), MCW_FN(mcw__clamp_open)(u_area));
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(t_max > 0 ? t / t_max : MCW_R(0.0)),
+                                 MCW_FN(mcw__clamp_open)(u_area));
 }
 
 #undef MCW__FMA
