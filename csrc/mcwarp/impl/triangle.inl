@@ -354,41 +354,53 @@ static inline MCW_VEC2 MCW_FN(mcw_uniform_triangle_3d_to_square)(MCW_VEC3 x,
 
 /* ================================================================== spherical triangles
  *
- * Arvo's map in the form used here.  A, B, C are the unit vertex directions, omega the
- * solid angle, u.x the position along an arc from B and u.y the area fraction:
- *   1. C'' on the arc AC with solid angle(A, B, C'') = E = u.y omega.  Writing
- *      C'' = cos(psi) A + sin(psi) t_AC (t_AC the unit tangent at A towards C), the Van
- *      Oosterom-Strackee formula for A, B, C'' becomes linear in tan(psi / 2):
- *          tan(psi / 2) = (1 + A.B) sin(E/2) / (tau cos(E/2) - beta sin(E/2)),
- *      tau = A.(B x t_AC) = |T| / sin(b), beta = B.t_AC, b the arc AC (no square root,
- *      no spurious root, no tan blow-up).  C'' - A = -(1 - cos psi) A + sin(psi) t_AC
- *      keeps full relative precision for tiny triangles, and C'' is unit to an ulp
- *      also when the arc AC is long (the chord point A + s (C - A) of Arvo's paper then
- *      passes near the origin and loses digits in its normalisation).
+ * Arvo's map in the form used here (every formula below was checked against 40-digit
+ * mpmath, and the errors measured in ulps; see python/mcwarp/_accuracy_triangle.py and
+ * tests/test_triangle.py).  A, B, C are the unit vertex directions, omega the solid
+ * angle, u.x the position along an arc from B and u.y the area fraction.
+ *   1. C'' on the arc AC with solid angle(A, B, C'') = E = u.y omega.  With
+ *      C'' = cos(psi) A + sin(psi) t_AC (t_AC the unit tangent at A towards C), Van
+ *      Oosterom-Strackee for A, B, C'' is linear in tan(psi / 2); in the triangle's own
+ *      angles (alpha at A, c the arc AB) it reads
+ *          tan(psi / 2) = cot(c / 2) sin(E / 2) / sin(alpha - E / 2)
+ *      (no square root, no spurious root, no tan blow-up; sin(alpha - E/2) > 0).
+ *      C'' - A = sin(psi) t_AC - (1 - cos psi) A keeps full relative precision for tiny
+ *      triangles, and C'' stays unit to an ulp when the arc AC is long (the chord point
+ *      A + s (C - A) of Arvo's paper and of the usual closed forms passes near the
+ *      origin then, and loses digits when normalised).  For u.y > 1/2 the same is done
+ *      from C along the arc CA, with the complementary sub-triangle C B C'' of solid
+ *      angle (1 - u.y) omega: u.y = 1 gives C'' = C exactly, and a short edge BC far
+ *      from A keeps its precision.
  *   2. The direction d at B of the arc from B to C'', at the angle phi from the arc BA:
  *      for the sub-triangle A B C'' (angle alpha at A, side c = AB, solid angle E),
  *      Girard and the cosine rule for angles give
  *          tan(phi) = (cos alpha - cos(E - alpha)) / (sin(E - alpha) + sin(alpha) cos c),
- *      evaluated in half angles (see mcw_square_to_spherical_triangle).  For u.y > 1/2
- *      the same formula gives the angle from the arc BC, with C in A's role and the
- *      solid angle (1 - u.y) omega of the complementary sub-triangle C B C''.  phi is
- *      well-conditioned in u even where C'' nears -B (triangles near 2 pi): the plane
- *      through B and C'' itself would be set by C'' + B, a tiny difference.
- *   3. The point P = cos(theta) B + sin(theta) d with 1 - cos(theta) = t = u.x t_max,
- *      t_max = 1 - B.C'' (from |C'' - B|^2 / 2, or 2 - |C'' + B|^2 / 2 when C'' is
- *      beyond the equator about B), sin(theta) = sqrt(t (2 - t)); P = B + (sin(theta) d
- *      - t B), so that the offset from B, which is all a tiny triangle has, keeps its
- *      relative precision until the last addition.
- * Every intermediate is O(1) after dividing by |T| or tau, so triangles of any solid angle
- * down to ~16 times the smallest normal number are served, in float32 as in float64.
+ *      evaluated in half angles (see mcw_square_to_spherical_triangle); for u.y > 1/2
+ *      from the arc BC, with C in A's role.  phi is well-conditioned in u even where
+ *      C'' nears -B (triangles near 2 pi), where the plane through B and C'' would be set
+ *      by C'' + B, a tiny difference, and amplify the rounding of C'' a hundredfold.
+ *   3. P = cos(theta) B + sin(theta) d with 1 - cos(theta) = t = u.x t_max,
+ *      t_max = 1 - B.C'' (|C'' - B|^2 / 2, or 2 - |C'' + B|^2 / 2 beyond the equator about
+ *      B), sin(theta) = sqrt(t (2 - t)), evaluated as P = B + (sin(theta) d - t B): the
+ *      offset from B, which is all a tiny triangle has, keeps its relative precision
+ *      until the last addition.
+ * The setup (mcw_spherical_triangle_setup) computes the solid angle, the edge normals and
+ * the angles once, in fma-compensated arithmetic where cancellation would otherwise
+ * decide the result; every per-sample quantity is O(1) after dividing by |T|, so
+ * triangles of any solid angle down to ~16 times the smallest normal number are served,
+ * in float32 as in float64.  Measured (tests/test_triangle.py, _accuracy_triangle.py):
+ * solid angle and pdf <= 1.5 ulp on 8000 random triangles and on unit triangles at
+ * distance 1 ... 1e5 (1e-10 sr), slivers of width 1e-9 and planes passing 1e-6 from the
+ * eye; directions <= 2 ulp of 1 on the sweep rows, <= ~6 ulp on random families (where
+ * the map's own conditioning reaches that); every sample within 3 ulp of the exact edges.
  */
 
 /** A spherical triangle prepared for sampling by mcw_spherical_triangle_setup (all
- *  directions seen from the origin).  A, B, C are the unit vertex directions; dB = B - A
- *  and dC = C - A are computed from the unnormalised vertices without cancellation, so
- *  a triangle of 1e-8 sr (edges of 1e-4) keeps full relative precision in them where
- *  the rounded unit vectors would hold only ~eps absolute.  Read `omega` for the solid
- *  angle. */
+ *  directions seen from the origin): the unit vertex directions, B - A and C - B computed
+ *  from the unnormalised vertices without cancellation (a triangle of 1e-8 sr, edges of
+ *  1e-4, keeps full relative precision in them where the rounded unit vectors would
+ *  hold only ~eps absolute), accurate edge normals and angles, and the solid angle
+ *  (read `omega`).  Prepare once per light and shading point, sample many times. */
 typedef struct MCW_FN(mcw_spherical_triangle) {
     MCW_VEC3 a, b;       /* unit vertex directions A = p0 / |p0|, B = p1 / |p1| */
     MCW_VEC3 db;         /* B - A */
@@ -425,24 +437,29 @@ static inline MCW_VEC3 MCW_FN(mcw__unit_difference)(MCW_VEC3 e, MCW_VEC3 p0, MCW
     return MCW_FN(mcw__scale3)(MCW_FN(mcw__sub3)(e, MCW_FN(mcw__scale3)(base, dr)), 1 / (far1 ? r1 : r0));
 }
 
-/** Prepare a spherical triangle: the triangle with vertices p0, p1, p2 (need not be unit:
- *  the shading point is the origin, so pass the light's vertices minus the shading
- *  point) as seen from the origin.  Solid angle by J. Van Oosterom, J. Strackee, "The
- *  Solid Angle of a Plane Triangle", IEEE Trans. Biomed. Eng. 30(2), 1983, on the
- *  unnormalised vertices: tan(omega / 2) = |T| / (1 + A.B + A.C + B.C), with the triple
- *  product T = p0 . ((p1 - p0) x (p2 - p0)) / (|p0| |p1| |p2|) by fma-compensated
- *  products (no cancellation for distant or sliver triangles) and the denominator
- *  written 2 (1 + A.B) + (B - C).(C - A) in the accurate differences dB, dC, so that
- *  omega is accurate to a few ulps for triangles of any size (1e-8 sr and far below).
- *  The vertices are first scaled by a power of two (exactly) so that no square
- *  overflows.  Returns MCW_OK, or MCW_ERR_PARAM - MCW__PID_triangle (the struct then
- *  holds NaN) when: a coordinate is not finite or a vertex is the origin; omega is 0 or
- *  below 16 times the smallest normal number (vertices coplanar with the origin, or
- *  collinear); or the triangle is thinner than 32 ulp of angle (some vertex closer than
- *  that to the great circle of the opposite edge) while not lying in a hemisphere
- *  about A + B + C: a triangle within ulps of a hemisphere-filling great circle
- *  (2 pi - omega below ~1e-5 (f32) / ~2e-14 (f64)), whose pdf support the angular slack
- *  could not separate from its antipode.  Both windings are accepted. */
+/** Prepare a spherical triangle for sampling: the triangle with vertices p0, p1, p2
+ *  as seen from the origin (the vertices need not be unit: pass the light's vertices
+ *  minus the shading point).  Solid angle by J. Van Oosterom, J. Strackee, "The Solid
+ *  Angle of a Plane Triangle", IEEE Trans. Biomed. Eng. 30(2), 1983, on the unnormalised
+ *  vertices, tan(omega / 2) = |N| / D with
+ *      N = p0 . ((p1 - p0) x (p2 - p0)),
+ *      D = |p0||p1||p2| + (p0.p1)|p2| + (p0.p2)|p1| + (p1.p2)|p0|,
+ *  N from the exact edges (TwoSum) and exact products (fma), so that distant triangles,
+ *  slivers and planes passing near the origin keep full precision, and D in double-word
+ *  arithmetic, whose terms cancel for triangles with long edges: omega to ~1.5 ulp for
+ *  any triangle (normalising the vertices first would leave ~eps absolute in each, and
+ *  the angle-sum forms lose everything below ~1e-4 sr in float32).  The edge normals come
+ *  from fma-compensated cross products of the vertices (accurate for tiny edges and for
+ *  edges near 180 degrees alike).  The vertices are first scaled by a power of two
+ *  (exactly) so that no square overflows.  Both windings are accepted.  Returns MCW_OK,
+ *  or MCW_ERR_PARAM - MCW__PID_triangle (the struct then holds NaN, so every function
+ *  gives NaN) when: a coordinate is not finite or a vertex is the origin; omega is 0 or
+ *  below 16 times the smallest normal number (vertices coplanar with the origin,
+ *  collinear, or too far away); or the triangle is thinner than 32 ulp of angle (some
+ *  vertex that close to the great circle of the opposite edge) while not lying in a
+ *  hemisphere about A + B + C, i.e. within ulps of a hemisphere-filling great circle
+ *  (2 pi - omega below ~1e-5 in float32, ~2e-14 in float64), whose support the pdf's
+ *  angular slack could not tell from its antipode. */
 static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p2,
                                                        MCW_FN(mcw_spherical_triangle) *out) {
     MCW_T big, scale, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, vos_den, omega;
@@ -674,7 +691,7 @@ static inline MCW_T MCW_FN(mcw_square_to_spherical_triangle_pdf)(MCW_VEC3 w,
 /* The solid angle E of the sub-triangle V B C'' (V = A for k = 0, C for k = 1) whose
  * third vertex C'' = cos(psi) V + sin(psi) t_V lies on the great circle of B and w,
  * N = B x w, with the oriented (cos psi, sin psi) ~ (x, y) (see the inverse).  Returns
- * E / omega; *ca receives C'' - V. */
+ * E / omega; *cv receives C'' - V. */
 static inline MCW_T MCW_FN(mcw__sph_tri_area)(MCW_T x, MCW_T y, int k,
                                               MCW_FN(mcw_spherical_triangle) tri, MCW_VEC3 *cv) {
     MCW_T big = MCW_FABS(x) > MCW_FABS(y) ? MCW_FABS(x) : MCW_FABS(y), r, hx;
