@@ -295,11 +295,16 @@ static inline int MCW_FN(mcw_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 
     return MCW_OK;
 }
 
-/* Validate the 9 batch values p0, p1, p2 and prepare the triangle. */
+/* Validate the 9 batch values p0, p1, p2 and prepare the triangle (into a copy, see
+ * mcw__param_triangle). */
 static inline int MCW_FN(mcw__param_vertices)(const MCW_T *in, MCW_FN(mcw_triangle) *out) {
+    MCW_FN(mcw_triangle) tri;
+    int st;
     if (!in) return 1;
-    return MCW_FN(mcw_triangle_setup)(MCW_FN(mcw__load3)(in), MCW_FN(mcw__load3)(in + 3),
-                                      MCW_FN(mcw__load3)(in + 6), out) != MCW_OK;
+    st = MCW_FN(mcw_triangle_setup)(MCW_FN(mcw__load3)(in), MCW_FN(mcw__load3)(in + 3),
+                                    MCW_FN(mcw__load3)(in + 6), &tri);
+    *out = tri;
+    return st != MCW_OK;
 }
 
 /** Uniform point of a triangle in space (density per unit area 1 / area, see
@@ -458,7 +463,7 @@ static inline MCW_VEC3 MCW_FN(mcw__unit_difference)(MCW_VEC3 e, MCW_VEC3 p0, MCW
  *  collinear, or too far away); or the triangle is thinner than 32 ulp of angle (some
  *  vertex that close to the great circle of the opposite edge) while not lying in a
  *  hemisphere about A + B + C, i.e. within ulps of a hemisphere-filling great circle
- *  (2 pi - omega below ~1e-5 in float32, ~2e-14 in float64), whose support the pdf's
+ *  (2 pi - omega below ~2e-5 in float32, ~3e-14 in float64), whose support the pdf's
  *  angular slack could not tell from its antipode. */
 static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p2,
                                                        MCW_FN(mcw_spherical_triangle) *out) {
@@ -593,17 +598,30 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     return MCW_OK;
 }
 
-/* Validate the 9 batch values p0, p1, p2 and prepare the spherical triangle. */
+/* Validate the 9 batch values p0, p1, p2 and prepare the spherical triangle (into a
+ * copy: the caller's struct then never has its address taken by the out-of-line setup,
+ * so that the compiler keeps it in registers and vectorises the batch loops). */
 static inline int MCW_FN(mcw__param_triangle)(const MCW_T *in,
                                               MCW_FN(mcw_spherical_triangle) *out) {
+    MCW_FN(mcw_spherical_triangle) tri;
+    int st;
     if (!in) return 1;
-    return MCW_FN(mcw_spherical_triangle_setup)(MCW_FN(mcw__load3)(in), MCW_FN(mcw__load3)(in + 3),
-                                                MCW_FN(mcw__load3)(in + 6), out) != MCW_OK;
+    st = MCW_FN(mcw_spherical_triangle_setup)(MCW_FN(mcw__load3)(in), MCW_FN(mcw__load3)(in + 3),
+                                              MCW_FN(mcw__load3)(in + 6), &tri);
+    *out = tri;
+    return st != MCW_OK;
 }
 
 /** Solid angle of a prepared spherical triangle (NaN if its setup failed). */
 static inline MCW_T MCW_FN(mcw_spherical_triangle_solid_angle)(MCW_FN(mcw_spherical_triangle) tri) {
     return tri.omega;
+}
+
+/* Branch-free choice between the two entries of a struct array (vectorises, unlike an
+ * index that differs between lanes). */
+#define MCW__SEL(k, arr) ((k) ? (arr)[1] : (arr)[0])
+static inline MCW_VEC3 MCW_FN(mcw__sel3)(int k, MCW_VEC3 a, MCW_VEC3 b) {
+    return MCW_FN(mcw_make_vec3)(k ? b.x : a.x, k ? b.y : a.y, k ? b.z : a.z);
 }
 
 /* C'' - A for the point C'' = cos(psi) A + sin(psi) t_AC of the arc AC, given psi / 2 as
@@ -645,10 +663,10 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_spherical_triangle)(MCW_VEC2 u,
     MCW_VEC3 w, d, off;
     /* sin, cos of half the smaller sub-triangle's solid angle, v omega / 2 */
     MCW_FN(mcw_sincos_turns)(v * tri.half_turns, &s1, &c1);
-    sd = tri.sin_v[k] * c1 - tri.cos_v[k] * s1; /* sin(alpha - E'/2) > 0 */
+    sd = MCW__SEL(k, tri.sin_v) * c1 - MCW__SEL(k, tri.cos_v) * s1; /* sin(alpha - E'/2) > 0 */
     /* C'' from V = A (or C): tan(psi / 2) = cot(c/2) sin(E'/2) / sin(alpha - E'/2) */
-    w = MCW_FN(mcw__add3)(MCW_FN(mcw__sph_tri_arc)(sd, tri.cot_half[k] * s1, tri.v_arc[k], tri.t_arc[k]),
-                          tri.vb[k]); /* C'' - B = (C'' - V) + (V - B) */
+    w = MCW_FN(mcw__add3)(MCW_FN(mcw__sph_tri_arc)(sd, MCW__SEL(k, tri.cot_half) * s1, MCW_FN(mcw__sel3)(k, tri.v_arc[0], tri.v_arc[1]), MCW_FN(mcw__sel3)(k, tri.t_arc[0], tri.t_arc[1])),
+                          MCW_FN(mcw__sel3)(k, tri.vb[0], tri.vb[1])); /* C'' - B = (C'' - V) + (V - B) */
     MCW_FN(mcw__sph_tri_tmax)(w, tri, &t_max, &two_minus_t_max);
     t = u_arc * t_max;
     sin_t = MCW_SQRT(t * (two_minus_t_max + (1 - u_arc) * t_max));
@@ -659,13 +677,13 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_spherical_triangle)(MCW_VEC2 u,
      *   den = sin(alpha) (sin^2(c/2) - sin^2(E'/2)) / |T| - (sin(E'/2) / |T|) cos(E'/2) cos(alpha) */
     st = s1 * tri.inv_t;
     num = st * sd;
-    den = tri.sin_v[k] * (tri.kt[k] - st * s1) - st * c1 * tri.cos_v[k];
+    den = MCW__SEL(k, tri.sin_v) * (MCW__SEL(k, tri.kt) - st * s1) - st * c1 * MCW__SEL(k, tri.cos_v);
     big = MCW_FABS(den) > num ? MCW_FABS(den) : num;
     num = big > 0 ? num / big : MCW_R(0.0);
     den = big > 0 ? den / big : MCW_R(1.0);
     r = 1 / MCW_SQRT(num * num + den * den);
-    d = MCW_FN(mcw__add3)(MCW_FN(mcw__scale3)(tri.tan_b[k], den * r),
-                          MCW_FN(mcw__scale3)(tri.across_b[k], num * r));
+    d = MCW_FN(mcw__add3)(MCW_FN(mcw__scale3)(MCW_FN(mcw__sel3)(k, tri.tan_b[0], tri.tan_b[1]), den * r),
+                          MCW_FN(mcw__scale3)(MCW_FN(mcw__sel3)(k, tri.across_b[0], tri.across_b[1]), num * r));
     off = MCW_FN(mcw__sub3)(MCW_FN(mcw__scale3)(d, sin_t), MCW_FN(mcw__scale3)(tri.b, t));
     return MCW_FN(mcw__add3)(tri.b, off);
 }
@@ -740,6 +758,7 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_triangle_to_square)(MCW_VEC3 w,
                                  MCW_FN(mcw__clamp_open)(u_area));
 }
 
+#undef MCW__SEL
 #undef MCW__FMA
 #undef MCW__ILOGB
 #undef MCW__LDEXP
