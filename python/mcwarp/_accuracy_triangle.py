@@ -317,8 +317,8 @@ def sweeps():
     return out
 
 
-def _tiny(label):
-    return any(k in label for k in ("d=1e2", "d=1e3", "d=1e4", "sliver", "edge-on"))
+#: The rows of the accuracy table (stem, label, params), stiff rows included.
+SWEEPS = sweeps()
 
 
 def limit(stem, label, tag, metric):
@@ -399,20 +399,22 @@ def ulps(value, exact, dtype):
     return float(abs(mpmath.mpf(value) - exact) / exact / eps) if exact > 0 else math.inf
 
 
-SOLID_ANGLE_CASES = None
-
-
 def solid_angle_cases():
+    """(label, vertices) of the solid-angle table: tiny and distant unit triangles (in a
+    general orientation, so that no coordinate difference is trivially exact), slivers,
+    a plane through near the eye, large triangles."""
     rows = []
-    for d in (1.0, 10.0, 1e2, 1e3, 1e4, 1e5):
-        rows.append((f"unit triangle at d={d:g} ({0.5 / d**2:.0e} sr)", unit_triangle(d, rotate=11)))
-    rows.append(("unit triangle at d=1e4, facing +z", unit_triangle(1e4)))
-    rows.append(("sliver 1 x 1e-4 at d=10", np.array([[0.0, 0.0, 10.0], [1.0, 0.0, 10.0], [0.5, 1e-4, 10.0]])))
-    rows.append(("sliver 1 x 1e-6 at d=10", np.array([[0.0, 0.0, 10.0], [1.0, 0.0, 10.0], [0.5, 1e-6, 10.0]])))
-    rows.append(("edge-on (plane 1e-4 from the eye)", np.array([[1.0, 0.0, 1e-4], [0.0, 1.0, 1e-4], [-1.0, -0.5, 1e-4]])))
-    rows.append(("octant (pi/2 sr)", np.eye(3)))
+    for d, text in ((1.0, "1"), (10.0, "10"), (1e2, "1e2"), (1e3, "1e3"), (1e4, "1e4"), (1e5, "1e5")):
+        rows.append((f"unit triangle at d={text} ({0.5 / d**2:.0e} sr)", unit_triangle(d, rotate=11)))
+    rows.append(("unit triangle at d=1e4, facing the eye along +z", unit_triangle(1e4)))
+    rot = _rotation(2)
+    rows.append(("sliver 1 x 1e-4 at d=10", np.array([[0.0, 0.0, 10.0], [1.0, 0.0, 10.0], [0.5, 1e-4, 10.0]]) @ rot.T))
+    rows.append(("sliver 1 x 1e-6 at d=10", np.array([[0.0, 0.0, 10.0], [1.0, 0.0, 10.0], [0.5, 1e-6, 10.0]]) @ rot.T))
+    rows.append(("plane 1e-4 from the eye, seen edge-on",
+                 np.array([[1.0, 0.2, 1e-4], [0.3, 1.0, 1e-4], [0.9, 0.8, 1e-4]]) @ rot.T))
+    rows.append(("octant (pi/2 sr)", np.eye(3) @ rot.T))
     rows.append(("near 2 pi (vertices 1e-3 above a great circle)",
-                 np.array([[1.0, 0.0, 1e-3], [-0.5, math.sqrt(0.75), 1e-3], [-0.5, -math.sqrt(0.75), 1e-3]])))
+                 np.array([[1.0, 0.0, 1e-3], [-0.5, math.sqrt(0.75), 1e-3], [-0.5, -math.sqrt(0.75), 1e-3]]) @ rot.T))
     return rows
 
 
