@@ -556,10 +556,11 @@ def test_spherical_jacobian_integral_round_trip(name):
     c = np.array([float(x) for x in ref._unit(ref._add(ref._add(S.A, S.B), S.C))])
     beyond = [c - (float(S.omega) ** 0.5 + 1e-3) * np.array([float(x) for x in n]) for n in S.normals]
     assert np.all(pdf(np.array(beyond)) == 0)
-    # round trip: limited by the conditioning eps / h (h the triangle's angular size)
-    h = min(float(ref._norm(ref._sub(X, Y))) for X, Y in ((S.A, S.B), (S.B, S.C), (S.C, S.A)))
+    # round trip: limited by the conditioning eps / h, h the triangle's smallest angular
+    # height (~ omega / its longest edge)
+    h = float(S.omega) / max(float(ref._norm(ref._sub(X, Y))) for X, Y in ((S.A, S.B), (S.B, S.C), (S.C, S.A)))
     err = validate.round_trip(f, lambda x: mcwarp.spherical_triangle_to_square(x, tri), u)
-    assert np.max(err) <= max(1e-9, 1e5 * eps_of(np.float64) / h), np.max(err)
+    assert np.max(err) <= max(1e-9, 100 * eps_of(np.float64) / h), np.max(err)
 
 
 @pytest.mark.parametrize("dtype", DTYPES, ids=IDS.get)
