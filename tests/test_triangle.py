@@ -404,7 +404,9 @@ def test_spherical_pdf_zero_outside_and_antipode(dtype):
 def test_spherical_refused_triangles():
     """Status (ValueError in Python) for: non-finite, a vertex at the origin, vertices
     coplanar with the origin or collinear, a solid angle below 16 x the smallest normal
-    number, and triangles within ~2e-5 (float32) / ~3e-14 (float64) of a hemisphere."""
+    number, triangles within ~2e-5 (float32) / ~3e-14 (float64) of a hemisphere, and an
+    edge within ~6e-6 (float32) / ~1e-14 (float64) rad of 180 degrees; just short of
+    those, every sample has pdf > 0."""
     bad = [np.array([[1.0, 0, 0], [2.0, 0, 0], [3.0, 0, 0]]),          # collinear with the eye
            np.array([[1.0, 0, 0], [0, 1.0, 0], [-1.0, -1.0, 0]]),       # coplanar with the eye
            np.array([[0.0, 0, 0], [0, 1.0, 0], [1.0, 1.0, 1.0]]),       # vertex at the eye
@@ -420,6 +422,13 @@ def test_spherical_refused_triangles():
         assert np.all(mcwarp.square_to_spherical_triangle_pdf(w, hemi(h_ok)) > 0)
         with pytest.raises(ValueError):
             mcwarp.square_to_spherical_triangle(np.zeros(2, dt), hemi(h_bad))
+    for dt, d_ok, d_bad in ((np.float32, 1e-5, 1e-6), (np.float64, 3e-14, 1e-15)):
+        def lune(d):
+            return np.array([[1.0, 0, 0], [-1.0, d, 0], [0.1, 1.0, 0.5]], dt)
+        w = mcwarp.square_to_spherical_triangle(uniform_u(2000, 1, dt), lune(d_ok))
+        assert np.all(mcwarp.square_to_spherical_triangle_pdf(w, lune(d_ok)) > 0)
+        with pytest.raises(ValueError):
+            mcwarp.square_to_spherical_triangle(np.zeros(2, dt), lune(d_bad))
     # a float32 triangle 1e-21 sr small is still served; one of 1e-40 sr is not representable
     tiny = ref.unit_triangle(3e10)
     w = mcwarp.square_to_spherical_triangle(uniform_u(100, 2, np.float32), tiny.astype(np.float32))

@@ -42,9 +42,11 @@
       "the density at (0,0), (1,0), (0,1), (1,1): finite, >= 0, not all 0")            \
     P(6, rate, 1, "", "", "finite and > 0")                                            \
     P(7, x_max, 1, "", "inf", "truncation point, > 0 (inf: no truncation)")            \
-    P(8, vertices, 9, "3x3", "", "three finite points p0, p1, p2, not collinear")      \
+    P(8, vertices, 9, "3x3", "",                                                       \
+      "three finite points p0, p1, p2, not collinear (|e1 x e2| > 8 ulp of |e1| |e2|)") \
     P(9, triangle, 9, "3x3", "",                                                       \
-      "three finite vertices relative to the viewpoint, spanning a solid angle > 0")   \
+      "three finite vertices relative to the viewpoint, spanning a solid angle > 0 "   \
+      "(not within ulps of a hemisphere's great circle)")                              \
     P(10, rectangle, 9, "3x3", "",                                                     \
       "corner, edge_x, edge_y relative to the viewpoint: finite, edges non-zero and "  \
       "perpendicular, spanning a solid angle > 0")                                     \

@@ -323,16 +323,22 @@ SWEEPS = sweeps()
 
 def limit(stem, label, tag, metric):
     """Why a bound cannot hold for this row (conditioning), or None."""
-    if stem == SPHERICAL and metric == "inverse":
+    if stem == SPHERICAL and metric == "inverse" and ("d=1e" in label or "sliver" in label):
         return ("the inverse is ill-conditioned in the direction: w is a unit vector in world "
-                "coordinates, held to ~eps absolute, and a change of eps moves u by ~eps / h, h the "
-                "angle from B (u.y near B, both coordinates for a triangle of angular size h); the "
+                "coordinates, held to ~eps absolute, and a change of eps in w moves u by ~eps / h, "
+                "h the triangle's angular size (its height for a sliver; u.y also near B); the "
                 "vertex directions are held to the same eps, so the inverse at the rounded w is "
-                "exact only to that (a 1e-8 sr triangle: h = 1e-4)")
+                "exact only to that: a 1e-8 sr triangle (h = 1e-4) loses ~1e4 ulps of u in float32 "
+                "as in float64, while its directions are accurate to an ulp of 1")
     if stem == SPHERICAL and metric == "sin":
-        return ("sin(theta) about the vertex B of a small triangle is ~h, and a world-frame unit "
-                "vector holds it only to ~eps absolute: relative error eps / h")
-    if stem == PLANAR_3D and metric in ("inverse", "sin") and label != "test triangle":
+        return ("sin(theta) about the vertex B is ~h for a triangle of angular size h (and -> 0 at "
+                "u.x = 0), while a unit vector in world coordinates holds it only to ~eps absolute: "
+                "relative error eps / h")
+    if stem == PLANAR_3D and metric in ("angle", "component"):
+        return ("a point is stored to an ulp of its own coordinates, not of 1: a triangle 1e4 from "
+                "the origin has ~1e4 ulps of 1 of absolute rounding (the relative point error, the "
+                "'sin' column here, is < 1 ulp)")
+    if stem == PLANAR_3D and metric == "inverse" and label != "test triangle":
         return ("a point of a small or distant triangle is stored to an ulp of its coordinates, "
                 "|p| eps, against the triangle's size: u moves by ~|p| eps / size")
     return None

@@ -462,9 +462,11 @@ static inline MCW_VEC3 MCW_FN(mcw__unit_difference)(MCW_VEC3 e, MCW_VEC3 p0, MCW
  *  below 16 times the smallest normal number (vertices coplanar with the origin,
  *  collinear, or too far away); or the triangle is thinner than 32 ulp of angle (some
  *  vertex that close to the great circle of the opposite edge) while not lying in a
- *  hemisphere about A + B + C, i.e. within ulps of a hemisphere-filling great circle
- *  (2 pi - omega below ~2e-5 in float32, ~3e-14 in float64), whose support the pdf's
- *  angular slack could not tell from its antipode. */
+ *  hemisphere about A + B + C: within ulps of a hemisphere-filling great circle (2 pi -
+ *  omega below ~2e-5 in float32, ~3e-14 in float64), or with two vertices within ~50 ulps
+ *  of antipodal (an edge within ~6e-6 rad of 180 degrees in float32, ~1e-14 in float64),
+ *  whose support the pdf's angular slack could not tell from its antipode.  Everything
+ *  short of that is served (measured: every sample within 3 ulp of the exact edges). */
 static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p2,
                                                        MCW_FN(mcw_spherical_triangle) *out) {
     MCW_T big, scale, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, vos_den, omega;
