@@ -323,7 +323,8 @@ SWEEPS = sweeps()
 
 def limit(stem, label, tag, metric):
     """Why a bound cannot hold for this row (conditioning), or None."""
-    if stem == SPHERICAL and metric == "inverse" and ("d=1e" in label or "sliver" in label):
+    if stem == SPHERICAL and metric == "inverse" and (
+            any(f"d={d}" in label for d in ("100", "1000", "10000")) or "sliver" in label):
         return ("the inverse is ill-conditioned in the direction: w is a unit vector in world "
                 "coordinates, held to ~eps absolute, and a change of eps in w moves u by ~eps / h, "
                 "h the triangle's angular size (its height for a sliver; u.y also near B); the "

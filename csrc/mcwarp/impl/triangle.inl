@@ -428,6 +428,7 @@ typedef struct MCW_FN(mcw_spherical_triangle) {
      * angle at A (resp. C), and sin^2(half the arc) / |T| */
     MCW_VEC3 tan_b[2], across_b[2];
     MCW_T sin_v[2], cos_v[2], kt[2];
+    MCW_T angle_v[2];    /* the angles at A and at C (for Girard in the inverse) */
 } MCW_FN(mcw_spherical_triangle);
 
 /* B - A for unit A = p0 / r0, B = p1 / r1, from e = p1 - p0 without cancellation:
@@ -566,6 +567,8 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
         out->cos_v[0] = -MCW_FN(mcw_dot)(out->n_ab, out->n_ca);
         out->sin_v[1] = abs_t / (l_bc * l_ca);
         out->cos_v[1] = -MCW_FN(mcw_dot)(out->n_bc, out->n_ca);
+        out->angle_v[0] = MCW_ATAN2(out->sin_v[0], out->cos_v[0]);
+        out->angle_v[1] = MCW_ATAN2(out->sin_v[1], out->cos_v[1]);
         out->kt[0] = MCW_R(0.25) * q_ab * out->inv_t;
         out->kt[1] = MCW_R(0.25) * q_bc * out->inv_t;
     }
@@ -593,7 +596,7 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
             out->v_arc[k] = out->t_arc[k] = out->vb[k] = nan3;
             out->cot_half[k] = MCW_NAN;
             out->tan_b[k] = out->across_b[k] = nan3;
-            out->sin_v[k] = out->cos_v[k] = out->kt[k] = MCW_NAN;
+            out->sin_v[k] = out->cos_v[k] = out->kt[k] = out->angle_v[k] = MCW_NAN;
         }
         return MCW_ERR_PARAM - MCW__PID_triangle;
     }
@@ -710,20 +713,40 @@ static inline MCW_T MCW_FN(mcw_square_to_spherical_triangle_pdf)(MCW_VEC3 w,
 
 /* The solid angle E of the sub-triangle V B C'' (V = A for k = 0, C for k = 1) whose
  * third vertex C'' = cos(psi) V + sin(psi) t_V lies on the great circle of B and w,
- * N = B x w, with the oriented (cos psi, sin psi) ~ (x, y) (see the inverse).  Returns
- * E / omega; *cv receives C'' - V. */
-static inline MCW_T MCW_FN(mcw__sph_tri_area)(MCW_T x, MCW_T y, int k,
+ * n = B x w, with the oriented (cos psi, sin psi) ~ (x, y) (see the inverse); tw is the
+ * tangent at B towards w.  Returns E / omega; *cv receives C'' - V.
+ * tan(psi / 2) = y / (r + x) = cot(c/2) sin(E/2) / sin(alpha - E/2) (c the arc VB, alpha
+ * the angle at V) gives E / 2 = atan2(y sin(alpha), cot(c/2) (r + x) + y cos(alpha)):
+ * relative precision for small sub-triangles.  Its denominator cancels for angles near
+ * pi and E near pi (triangles near 2 pi); where that would cost more than ~2 ulps, E
+ * comes from Girard, E = alpha + phi + xi - pi, with the angles phi at B and xi at C''
+ * by atan2 of tangent vectors (a few ulps absolute, and E is large there). */
+static inline MCW_T MCW_FN(mcw__sph_tri_area)(MCW_T x, MCW_T y, int k, MCW_VEC3 tw, MCW_VEC3 n,
                                               MCW_FN(mcw_spherical_triangle) tri, MCW_VEC3 *cv) {
-    MCW_T big = MCW_FABS(x) > MCW_FABS(y) ? MCW_FABS(x) : MCW_FABS(y), r, hx;
+    MCW_T big = MCW_FABS(x) > MCW_FABS(y) ? MCW_FABS(x) : MCW_FABS(y), r, hx, num, d1, d2, den, e;
     /* scaled to O(1), so that no square underflows */
     x = big > 0 ? x / big : MCW_R(1.0);
     y = big > 0 ? y / big : MCW_R(0.0);
     r = MCW_SQRT(x * x + y * y);
-    /* tan(psi / 2) = y / (r + x) = cot(c/2) sin(E/2) / sin(alpha - E/2) (c the arc VB,
-     * alpha the angle at V) gives E / 2 = atan2(y sin(alpha), cot(c/2) (r + x) + y cos(alpha)) */
     hx = r + x;
     *cv = MCW_FN(mcw__sph_tri_arc)(hx, y, tri.v_arc[k], tri.t_arc[k]);
-    return 2 * MCW_ATAN2(y * tri.sin_v[k], tri.cot_half[k] * hx + y * tri.cos_v[k]) * tri.inv_omega;
+    num = y * tri.sin_v[k];
+    d1 = tri.cot_half[k] * hx;
+    d2 = y * tri.cos_v[k];
+    den = d1 + d2;
+    e = 2 * MCW_ATAN2(num, den);
+    if ((MCW_FABS(d1) + MCW_FABS(d2)) * MCW_FABS(num) > 2 * (num * num + den * den)) {
+        /* at C'': the tangents towards V (along the arc AC) and back towards B along the
+         * great circle of B and w, C'' x N (not from C'' - B, which is ill-determined when
+         * C'' nears -B) */
+        MCW_VEC3 c2 = MCW_FN(mcw__add3)(tri.v_arc[k], *cv);
+        MCW_VEC3 tv = MCW_FN(mcw__sub3)(MCW_FN(mcw__scale3)(c2, MCW_R(0.5) * MCW_FN(mcw_dot)(*cv, *cv)), *cv);
+        MCW_VEC3 tb = MCW_FN(mcw__cross3)(c2, n);
+        MCW_T phi = MCW_ATAN2(MCW_FN(mcw_dot)(tw, tri.across_b[k]), MCW_FN(mcw_dot)(tw, tri.tan_b[k]));
+        MCW_T xi = MCW_ATAN2(MCW_FN(mcw__norm3)(MCW_FN(mcw__cross3)(tv, tb)), MCW_FN(mcw_dot)(tv, tb));
+        e = tri.angle_v[k] + phi + xi - MCW_PI;
+    }
+    return e * tri.inv_omega;
 }
 
 /** Inverse of mcw_square_to_spherical_triangle, u in [0, 1 - ulp]^2.  C'' is where the
@@ -745,17 +768,18 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_triangle_to_square)(MCW_VEC3 w,
     MCW_T x0 = -tri.sgn * MCW_FN(mcw_dot)(tri.t_arc[0], n), y0 = tri.sgn * MCW_FN(mcw_dot)(tri.vb[0], n);
     MCW_T x1 = tri.sgn * MCW_FN(mcw_dot)(tri.t_arc[1], n), y1 = -tri.sgn * MCW_FN(mcw_dot)(tri.vb[1], n);
     MCW_VEC3 c0, c1, cb;
-    MCW_T e0 = MCW_FN(mcw__sph_tri_area)(x0, y0, 0, tri, &c0);
-    MCW_T e1 = MCW_FN(mcw__sph_tri_area)(x1, y1, 1, tri, &c1);
-    int k = !(e0 <= MCW_R(0.5));
-    MCW_T u_area = k ? 1 - e1 : e0, t_max, two_minus_t_max, c, t;
-    MCW_VEC3 xb;
+    MCW_T c = MCW_FN(mcw_dot)(w, tri.b), t, e0, e1, u_area, t_max, two_minus_t_max;
+    MCW_VEC3 xb = MCW_FN(mcw__cross3)(wb, tri.b), tw;
+    int k;
+    t = c > 0 ? MCW_FN(mcw_dot)(xb, xb) / (1 + c) : 1 - c; /* 1 - B.w */
+    tw = MCW_FN(mcw__add3)(wb, MCW_FN(mcw__scale3)(tri.b, t)); /* w - (B.w) B */
+    e0 = MCW_FN(mcw__sph_tri_area)(x0, y0, 0, tw, n, tri, &c0);
+    e1 = MCW_FN(mcw__sph_tri_area)(x1, y1, 1, tw, n, tri, &c1);
+    k = !(e0 <= MCW_R(0.5));
+    u_area = k ? 1 - e1 : e0;
     cb = MCW_FN(mcw__add3)(k ? c1 : c0, tri.vb[k]); /* C'' - B = (C'' - V) + (V - B) */
     MCW_FN(mcw__sph_tri_tmax)(cb, tri, &t_max, &two_minus_t_max);
     (void)two_minus_t_max;
-    c = MCW_FN(mcw_dot)(w, tri.b);
-    xb = MCW_FN(mcw__cross3)(wb, tri.b);
-    t = c > 0 ? MCW_FN(mcw_dot)(xb, xb) / (1 + c) : 1 - c;
     return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(t_max > 0 ? t / t_max : MCW_R(0.0)),
                                  MCW_FN(mcw__clamp_open)(u_area));
 }
