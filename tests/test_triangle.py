@@ -529,12 +529,19 @@ def test_spherical_chi2_cap_bins(name, dtype):
 @pytest.mark.parametrize("name", list(SIZE_CLASSES))
 def test_spherical_chi2_power(name):
     """The same test must reject a 2 % error: samples of the triangle with vertex 2 moved
-    by 2 % of the edge from vertex 1 (small triangles), or, for the triangle near 2 pi
-    (whose solid angle hardly depends on its vertices), a pdf 2 % high."""
+    by 2 % of the edge from vertex 1 (small triangles); for the triangle near 2 pi, whose
+    directions hardly depend on where its vertices are, a pdf 2 % high, on the cap bins
+    of test_spherical_chi2_cap_bins (on PlaneBins most samples fall in the few cells
+    about the foot of the eye, and a normalisation error is only marginally visible)."""
     tri = SIZE_CLASSES[name]
     bins = PlaneBins(tri)
     if name == "near 2 pi":
-        res = _plane_chi2(tri, bins, np.float64, seed_of("spherical", name, "float64"), scale=1.02)
+        axis, t_max = _cap_of(tri)
+        res = validate.chi2_test(
+            lambda n, rng: mcwarp.square_to_spherical_triangle(rng.random((n, 2)), tri),
+            lambda x: 1.02 * mcwarp.square_to_spherical_triangle_pdf(x, tri),
+            validate.Domain.cap(axis=axis, t_max=t_max), n_samples=N_CHI2,
+            seed=seed_of("spherical cap", name, "float64"), alpha=ALPHA_TEST)
     else:
         moved = tri.copy()
         moved[2] = tri[2] + 0.02 * (tri[2] - tri[1])

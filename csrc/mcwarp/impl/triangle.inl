@@ -13,9 +13,16 @@
  * struct whose setup failed holds NaNs, so every scalar function then returns NaN.
  *
  * Accurate arithmetic in the setup only: fma-based products (Kahan's difference of
- * products; Ogita-Rump-Oishi Dot2) for the normal and the triple product, computed as if
- * in twice the working precision and rounded once.  The per-sample functions use plain
- * arithmetic (no fma: without hardware FMA, C99 fma() is a slow library call).
+ * products; Ogita-Rump-Oishi Dot2; TwoSum; double-word sums and square roots) for the
+ * normals, the triple product and the solid angle's denominator, computed as if in twice
+ * the working precision and rounded once.  The per-sample functions use plain
+ * arithmetic (no fma: without hardware FMA, C99 fma() is a slow library call) and
+ * branch-free selects, so the float32 batch loops vectorise.
+ *
+ * Coordinates of the spherical map: u.x is the position along the arc from the vertex B
+ * (Arvo's second coordinate), u.y the area fraction (his first), so that u.x = 0 is the
+ * map's pole, as in every polar map of the library (the pole's other coordinate is
+ * ill-conditioned there; the C tests compare it only away from u.x = 0).
  */
 
 #if MCW_PREC == 32
@@ -396,8 +403,12 @@ static inline MCW_VEC2 MCW_FN(mcw_uniform_triangle_3d_to_square)(MCW_VEC3 x,
  * in float32 as in float64.  Measured (tests/test_triangle.py, _accuracy_triangle.py):
  * solid angle and pdf <= 1.5 ulp on 8000 random triangles and on unit triangles at
  * distance 1 ... 1e5 (1e-10 sr), slivers of width 1e-9 and planes passing 1e-6 from the
- * eye; directions <= 2 ulp of 1 on the sweep rows, <= ~6 ulp on random families (where
- * the map's own conditioning reaches that); every sample within 3 ulp of the exact edges.
+ * eye; directions <= 2 ulp of 1 on the sweep rows, <= ~6.5 ulp on random families (where
+ * the map's own conditioning reaches that); every sample within 3 ulp of the exact edges;
+ * the inverse <= 4 ulp of u on the sweep rows short of its conditioning (~eps / h for a
+ * triangle of angular size h, see mcw_spherical_triangle_to_square).
+ * The inverse finds C'' where the great circle of B and w meets the arc AC, then the
+ * sub-triangle's solid angle from psi, or by Girard where that formula cancels.
  */
 
 /** A spherical triangle prepared for sampling by mcw_spherical_triangle_setup (all
