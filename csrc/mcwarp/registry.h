@@ -42,9 +42,11 @@
       "the density at (0,0), (1,0), (0,1), (1,1), any scale: finite, >= 0, not all 0") \
     P(6, rate, 1, "", "", "finite and > 0")                                            \
     P(7, x_max, 1, "", "inf", "truncation point, > 0 (inf: no truncation)")            \
-    P(8, vertices, 9, "3x3", "", "three finite points p0, p1, p2, not collinear")      \
+    P(8, vertices, 9, "3x3", "",                                                       \
+      "three finite points p0, p1, p2, not collinear (|e1 x e2| > 8 ulp of |e1| |e2|)") \
     P(9, triangle, 9, "3x3", "",                                                       \
-      "three finite vertices relative to the viewpoint, spanning a solid angle > 0")   \
+      "three finite vertices relative to the viewpoint, spanning a solid angle > 0 "   \
+      "(not within ulps of a hemisphere's great circle)")                              \
     P(10, rectangle, 9, "3x3", "",                                                     \
       "corner, edge_x, edge_y relative to the viewpoint: finite, edges non-zero and "  \
       "perpendicular (|ex.ey| <= 1e-4 |ex||ey|), the viewpoint off the plane (height " \
@@ -166,7 +168,19 @@
       plane, "point of the plane from the standard 2-D normal density (Box-Muller)",   \
       "G. E. P. Box, M. E. Muller, A Note on the Generation of Random Normal Deviates, Ann. Math. Statist. 29(2), 610-611, 1958")
 
-#define MCW_REGISTRY_TRIANGLE(X)
+#define MCW_REGISTRY_TRIANGLE(X)                                                       \
+    X(square_to_uniform_triangle, triangle, 2, 2, MCW_P_NONE, 1, uniform_triangle_to_square, \
+      area, triangle, "uniform point of the reference triangle, as barycentrics (b0, b1)", \
+      "E. Heitz, A Low-Distortion Map Between Triangle and Square, 2019")              \
+    X(square_to_uniform_triangle_3d, triangle, 2, 3, MCW_P_VERTICES, 1,                \
+      uniform_triangle_3d_to_square, area, triangle_3d,                                \
+      "uniform point of a triangle in space (Heitz's low-distortion map)",             \
+      "E. Heitz, A Low-Distortion Map Between Triangle and Square, 2019")              \
+    X(square_to_spherical_triangle, triangle, 2, 3, MCW_P_TRIANGLE, 1,                 \
+      spherical_triangle_to_square, solid_angle, sphere,                               \
+      "uniform direction in the solid angle of a triangle seen from the origin",       \
+      "J. Arvo, Stratified Sampling of Spherical Triangles, SIGGRAPH 1995; solid angle: Van Oosterom & Strackee, IEEE TBME 30(2), 1983")
+
 #define MCW_REGISTRY_RECTANGLE(X)                                                      \
     X(square_to_spherical_rectangle, rectangle, 2, 3, MCW_P_RECTANGLE, 1,              \
       spherical_rectangle_to_square, solid_angle, sphere,                              \

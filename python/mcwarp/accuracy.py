@@ -391,8 +391,11 @@ def measure(stem, label, params, tag, n_random=256):
     # function receives them rounded (a cap of 1 - cos = 2 - 4e-13 is the whole sphere in
     # float32; the half-angle pi - 1e-6 is not)
     dt = TYPES[tag]
-    params = tuple(float(dt(q)) if np.ndim(q) == 0 else tuple(float(c) for c in np.asarray(q, dt))
-                   for q in params)
+    def held(q):  # a parameter as the working precision holds it, as (nested) tuples of floats
+        a = np.asarray(q, dt).astype(np.float64)
+        return float(a) if a.ndim == 0 else tuple(held(row) for row in a) if a.ndim > 1 else tuple(a.tolist())
+
+    params = tuple(held(q) for q in params)
     p = warp.pdf(x, *params)
     v = warp.inverse(x, *params)
     bad = []
