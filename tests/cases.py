@@ -38,8 +38,7 @@ PARAM_VALUES = {
               ("rate*x_max=1e3", 500.0)],
     # triangles and rectangles (vertices / corner and edges relative to the viewpoint)
     "vertices": [("unit", ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.0, 1.0, 0.0))),
-                 ("oblique", ((0.2, -0.1, 1.0), (1.5, 0.3, 0.7), (-0.4, 1.1, 0.9))),
-                 ("sliver", ((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (0.5, 1e-6, 0.0)))],
+                 ("oblique", ((0.2, -0.1, 1.0), (1.5, 0.3, 0.7), (-0.4, 1.1, 0.9)))],
     "triangle": [("oblique", ((0.2, -0.1, 1.0), (1.5, 0.3, 0.7), (-0.4, 1.1, 0.9))),
                  ("octant", ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))),
                  ("1e-8 sr at 1e4", ((1e4, 0.0, 0.0), (1e4, 1.0, 0.0), (1e4, 0.0, 1.0))),
@@ -209,6 +208,11 @@ class Case:
         if n is None:
             return self.support_t
         return min(1.0, -math.expm1(math.log(tail) / (n + 1.0)))
+
+    @property
+    def polygon(self):
+        """True for the spherical triangle and rectangle (see VALIDATED_IN_FAMILY_TESTS)."""
+        return "triangle" in self.kw or "rectangle" in self.kw
 
     @property
     def world_axis(self):

@@ -51,11 +51,19 @@ def pdf_of(case, dtype):
 # test_pdf_integrates_to_one and the C float32-vs-float64 tests).
 
 
-CHI2_CASES = [(c, dt) for c in CASES for dt in DTYPES if c.resolved(dt)] + [("rejection", dt) for dt in DTYPES]
+#: Spherical triangles and rectangles: their chi-square tests and pdf integrals are in
+#: tests/test_triangle.py and tests/test_rectangle.py, which bin on the light's own plane
+#: (or on caps sized to the polygon) with expected counts that do not depend on mcwarp's
+#: code, at every size class (1e-8 sr ... near 2 pi) and with power tests; on the caps
+#: used here, cells cut by the polygon's edges cost the cubature 10-20 s a test.
+VALIDATED_IN_FAMILY_TESTS = [c for c in CASES if c.polygon]
+CHI2_CASES = ([(c, dt) for c in CASES for dt in DTYPES if c.resolved(dt) and not c.polygon]
+              + [("rejection", dt) for dt in DTYPES])
 #: (case, dtype) pairs whose distribution the stored directions cannot resolve (see
 #: cases.Case.resolved): only float32 cones of 1e-5 rad and below about oblique axes.
 UNRESOLVED = [(c, dt) for c in CASES for dt in DTYPES if not c.resolved(dt)]
 RESOLVED = [(c, dt) for c in CASES for dt in DTYPES if c.resolved(dt)]
+INTEGRAL_CASES = [(c, dt) for c, dt in RESOLVED if not c.polygon]
 ALPHA_TEST = validate.sidak(ALPHA, len(CHI2_CASES))
 
 
@@ -80,7 +88,7 @@ def test_samples_are_finite_on_the_domain_with_positive_pdf(case, dtype):
     assert np.all(np.isfinite(p)) and np.all(p > 0), "a produced sample has pdf 0 or not finite"
 
 
-@pytest.mark.parametrize("case, dtype", RESOLVED, ids=[f"{c.id}-{IDS[d]}" for c, d in RESOLVED])
+@pytest.mark.parametrize("case, dtype", INTEGRAL_CASES, ids=[f"{c.id}-{IDS[d]}" for c, d in INTEGRAL_CASES])
 def test_pdf_integrates_to_one(case, dtype):
     """To 1e-6 in float64; in float32 to 1e-4.  A float32 direction about an oblique axis
     holds its angle to the axis only to about eps (an ulp of 1 per world component), so
@@ -190,6 +198,19 @@ def test_pdf_times_jacobian_is_one(case):
     if case.world_axis:  # differences of world coordinates: rounding eps / (h theta) relative
         tol += 8 * float(np.finfo(np.float64).eps) / (1e-6 * case.angular_radius())
     assert np.max(np.abs(ratio - 1)) <= tol, f"worst {np.max(np.abs(ratio - 1)):.3g}"
+
+
+def test_polygons_are_validated_in_their_family_tests():
+    """The spherical polygons left out of the chi-square and integral tests above have
+    them in their family files (each warp's chi-square, power and pdf-integral tests)."""
+    import test_rectangle
+    import test_triangle
+    assert {c.warp.stem for c in VALIDATED_IN_FAMILY_TESTS} == {
+        "square_to_spherical_triangle", "square_to_spherical_rectangle"}
+    for module in (test_triangle, test_rectangle):
+        names = [n for n in dir(module) if n.startswith("test_")]
+        assert any("chi2" in n for n in names) and any("power" in n or "rejects" in n for n in names)
+        assert any("integra" in n for n in names)
 
 
 def test_chi2_suite_size_and_level():

@@ -424,7 +424,8 @@ def measure(stem, label, params, tag, n_random=256):
             # sin(pi) at 50 digits is 1e-50, not 0)
             rel = [abs(a - b) / abs(b) for a, b in zip(ours, ref)
                    if abs(b) >= max(P.tiny, mpmath.mpf("1e-40") * size)]
-            if rel:
+            if rel and warp.domain != "triangle_3d":  # (a point in space: its coordinates
+                # are not each held relatively -- a coordinate near 0 is a cancellation)
                 sin_err.append(float(max(rel) / P.eps))
             if warp.domain == "plane":  # polar maps of the plane: u.y is the azimuth
                 polar_r = mpmath.sqrt(ref[0] ** 2 + ref[1] ** 2)
@@ -596,9 +597,32 @@ def to_markdown(results, frames, n_random):
     for tag, (orth, dev) in frames.items():
         lines.append(f"| {tag} | {orth:.3g} | {dev:.3g} |")
     for module in MODULES:
-        if hasattr(module, "solid_angle_table"):
-            lines += [""] + module.solid_angle_table()
+        if hasattr(module, "solid_angle_rows"):
+            lines += [""] + solid_angle_table(module)
     return "\n".join(lines) + "\n"
+
+
+#: Column titles of the families' solid-angle comparisons (rows: label, precision, errors).
+SOLID_ANGLE_COLUMNS = {
+    "mcwarp._accuracy_triangle": ("spherical triangles", "mcwarp (Van Oosterom-Strackee on the exact "
+                                  "vertices, compensated)", "angle sum, acos of the angles",
+                                  "angle sum, pbrt/Arvo form", "Van Oosterom-Strackee on normalised vertices"),
+    "mcwarp._accuracy_rectangle": ("spherical rectangles", "mcwarp (quadrant-split Van Oosterom-Strackee)",
+                                   "textbook angle sum g0 + g1 + g2 + g3 - 2 pi"),
+}
+
+
+def solid_angle_table(module):
+    """Markdown lines comparing a family's solid angle with the textbook forms, in ulps."""
+    title, *columns = SOLID_ANGLE_COLUMNS[module.__name__]
+    lines = [f"Solid angle of {title}: relative error in ulps of the precision against 50 "
+             "digits (the exact solid angle of the rounded vertices), ours next to the "
+             "textbook forms evaluated in the same precision:", "",
+             "| case | precision | " + " | ".join(columns) + " |",
+             "|---|---|" + "---|" * len(columns)]
+    for label, tag, *errors in module.solid_angle_rows():
+        lines.append(f"| {label} | {tag} | " + " | ".join(_fmt(e) for e in errors) + " |")
+    return lines
 
 
 def main(argv=None):
