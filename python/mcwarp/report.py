@@ -35,12 +35,14 @@ Scenes (``--scene NAME``, repeatable; all by default):
                 half-angles 0.5 to 1e-3 rad (soft shadows): uniform hemisphere, cosine,
                 cone (solid angle) sampling and sampling the light's area.
 ``polygon-light`` irradiance from a one-sided Lambertian triangle or square light facing
-                the shading point, 30 degrees from the zenith, at distances 1.25 to 1000 times
+                the shading point, 30 degrees from the zenith, at distances 0.5 to 1000 times
                 its size (the closed form is Lambert's polygon formula, evaluated in mpmath):
                 cosine sampling, sampling the light's area (converted to solid angle) and
                 sampling its solid angle (Arvo's spherical triangle, Urena's spherical
-                rectangle). Near, solid-angle sampling has far less variance; far, both are
-                nearly exact and the cheaper area sampling can win on time.
+                rectangle). Near, solid-angle sampling has the lower variance (what is left
+                is the cosine factor; area sampling adds the spread of 1/r^2 and cos_y);
+                far, the two have the same variance and the cheaper area sampling wins on
+                time; cosine sampling rarely hits a far light.
 
 Run ``python -m mcwarp.report`` (or ``mcwarp-report``); ``--help`` lists the options.
 """
@@ -398,7 +400,7 @@ def _scene_polygon_light():
     problems = []
     radiance = 1.0
     for kind in ("triangle", "square"):
-        for distance in (1.25, 10.0, 1000.0):
+        for distance in (0.5, 10.0, 1000.0):
             verts = _polygon_light(kind, distance)
             ref = _lambert_irradiance(verts, radiance)
             le = radiance / ref                          # scaled so that E = 1
@@ -799,7 +801,7 @@ def _plot_problem(ax, results, p):
 
 
 SUMMARY_PANELS = ("pi", "dimensions [smooth d=7]", "dimensions [ball d=4]", "uniform-sky", "sky-sun",
-                  "glossy [n=1000]", "area-light [half-angle 0.01]", "polygon-light [triangle at 1.25]")
+                  "glossy [n=1000]", "area-light [half-angle 0.01]", "polygon-light [triangle at 0.5]")
 
 
 def plot(results, out_dir):
