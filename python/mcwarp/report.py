@@ -396,6 +396,17 @@ def _ray_hits_polygon(w, verts):
     return hit
 
 
+def _polygon_solid_angle(kind, verts):
+    """The light's solid angle, as 1 / the uniform solid-angle pdf of mcwarp's sampler."""
+    u = np.full((1, 2), 0.5)
+    if kind == "triangle":
+        return float(1 / mcwarp.square_to_spherical_triangle_pdf(
+            mcwarp.square_to_spherical_triangle(u, verts), verts)[0])
+    rect = np.stack([verts[0], verts[1] - verts[0], verts[3] - verts[0]])
+    return float(1 / mcwarp.square_to_spherical_rectangle_pdf(
+        mcwarp.square_to_spherical_rectangle(u, rect), rect)[0])
+
+
 def _scene_polygon_light():
     problems = []
     radiance = 1.0
@@ -439,8 +450,8 @@ def _scene_polygon_light():
                 Estimator("cosine", cosine, -0.5, naive=True),
                 Estimator("light area", light_area, -0.5),
                 Estimator("solid angle", solid_angle, -0.5),
-            ), f"A unit-edge {kind} light, distance {distance:g} (solid angle about "
-               f"{area * abs(POLYGON_DIR @ normal) / distance ** 2:.2g} sr)."))
+            ), f"A unit-edge {kind} light, distance {distance:g} (solid angle "
+               f"{_polygon_solid_angle(kind, verts):.2g} sr)."))
     return problems
 
 
