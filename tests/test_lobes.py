@@ -25,10 +25,7 @@ from mcwarp import _accuracy_lobes as L
 from mcwarp import accuracy as A
 from mcwarp import validate
 
-try:
-    from test_warps import ALPHA_TEST
-except Exception:  # noqa: BLE001 -- cases.py without kappa/g sweeps raises KeyError on import
-    ALPHA_TEST = validate.sidak(0.01, 300)
+from test_warps import ALPHA_TEST  # noqa: E402
 
 N_CHI2 = 1_000_000
 DTYPES = [np.float32, np.float64]

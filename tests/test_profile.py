@@ -25,19 +25,7 @@ from mcwarp import _accuracy_profile as ref
 from mcwarp import validate
 from mcwarp.accuracy import _Prec
 
-try:
-    from test_warps import ALPHA_TEST, N_CHI2, seed_of
-except Exception:  # noqa: BLE001 -- the generic suite does not know these warps yet
-    import zlib
-
-    # the same construction as tests/test_warps.py, with a family of 128 tests (main
-    # has 64 today; the level only gets stricter, and so the power tests harder)
-    ALPHA_TEST = validate.sidak(0.01, 128)
-    N_CHI2 = 1_000_000
-
-    def seed_of(*parts):
-        return zlib.crc32("/".join(map(str, parts)).encode())
-
+from test_warps import ALPHA_TEST, N_CHI2, seed_of  # noqa: E402
 
 W = {w.stem: w for w in mcwarp.registry() if w.module == "profile"}
 DTYPES = [np.float32, np.float64]

@@ -24,7 +24,6 @@ import os
 import shutil
 import subprocess
 import warnings
-import zlib
 
 import mpmath
 import numpy as np
@@ -35,14 +34,7 @@ from mcwarp import _accuracy_rectangle as R
 from mcwarp import accuracy as A
 from mcwarp import validate
 
-try:  # the suite's per-test level (needs tests/cases.py to know the `rectangle` parameter)
-    from test_warps import ALPHA_TEST, N_CHI2, seed_of
-except KeyError:  # cases.py of this branch has no `rectangle` values yet: same formula, 64 tests
-    ALPHA_TEST = validate.sidak(0.01, 64)
-    N_CHI2 = 1_000_000
-
-    def seed_of(*parts):
-        return zlib.crc32("/".join(map(str, parts)).encode())
+from test_warps import ALPHA_TEST, N_CHI2, seed_of  # noqa: E402
 
 FWD = mcwarp.square_to_spherical_rectangle
 PDF = mcwarp.square_to_spherical_rectangle_pdf

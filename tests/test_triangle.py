@@ -7,7 +7,6 @@ precision.  The stiff cases are the brief's: unit triangles seen from 1 ... 1e4 
 1e5), slivers, planes passing near the eye, triangles near 2 pi, both windings, -z.
 """
 import math
-import zlib
 
 import mpmath
 import numpy as np
@@ -18,16 +17,7 @@ from mcwarp import _accuracy_triangle as ref
 from mcwarp import validate
 from mcwarp.accuracy import _Prec
 
-try:
-    from test_warps import ALPHA_TEST, N_CHI2, seed_of
-except KeyError:  # tests/cases.py has no sweep values for `vertices` / `triangle` yet:
-    # the same definitions as tests/test_warps.py, at the level its suite had before
-    # this module's warps (49 chi-square cases)
-    N_CHI2 = 1_000_000
-    ALPHA_TEST = validate.sidak(0.01, 49)
-
-    def seed_of(*parts):
-        return zlib.crc32("/".join(map(str, parts)).encode())
+from test_warps import ALPHA_TEST, N_CHI2, seed_of  # noqa: E402
 
 DTYPES = [np.float32, np.float64]
 IDS = {np.float32: "f32", np.float64: "f64"}

@@ -1,8 +1,9 @@
 """Every registry warp, both precisions: samples, pdf, normalisation, chi-square, inverse.
 
 Statistical tests: Pearson chi-square with fixed seeds; the family-wise significance
-level of this file's chi-square tests is ALPHA = 0.01, split over the CHI2_CASES tests
-by the Sidak correction (each test at 1 - (1 - 0.01)^(1/m)).  A correct warp fails a
+level of the chi-square tests of correct samplers is ALPHA = 0.01, split over the
+CHI2_CASES tests of this file and the N_FAMILY_CHI2 tests of the family files by the
+Sidak correction (each test at 1 - (1 - 0.01)^(1/m)).  A correct warp fails a
 run with probability < 1 %, and as the seeds are fixed the result is deterministic.
 The power tests (tests/test_power.py) use the same per-test level.
 """
@@ -64,7 +65,18 @@ CHI2_CASES = ([(c, dt) for c in CASES for dt in DTYPES if c.resolved(dt) and not
 UNRESOLVED = [(c, dt) for c in CASES for dt in DTYPES if not c.resolved(dt)]
 RESOLVED = [(c, dt) for c in CASES for dt in DTYPES if c.resolved(dt)]
 INTEGRAL_CASES = [(c, dt) for c, dt in RESOLVED if not c.polygon]
-ALPHA_TEST = validate.sidak(ALPHA, len(CHI2_CASES))
+#: Chi-square tests of correct samplers in the family files (test_profile, test_lobes,
+#: test_triangle, test_rectangle), which run at the same per-test level: the Sidak
+#: correction is over all of them (test_chi2_suite_size_and_level counts them).
+FAMILY_CHI2 = {"test_lobes": ("test_chi2_goodness_of_fit",),
+               "test_profile": ("test_chi2_goodness_of_fit", "test_chi2_at_stiff_parameters",
+                                "test_chi2_controls_with_the_power_binning"),
+               "test_rectangle": ("test_chi2_about_the_centre_direction",
+                                  "test_chi2_in_the_rectangles_coordinates"),
+               "test_triangle": ("test_spherical_chi2", "test_spherical_chi2_cap_bins",
+                                 "test_triangle_chi2", "test_triangle_3d_chi2_and_power")}
+N_FAMILY_CHI2 = 96
+ALPHA_TEST = validate.sidak(ALPHA, len(CHI2_CASES) + N_FAMILY_CHI2)
 
 
 @pytest.mark.parametrize("dtype", DTYPES, ids=IDS.get)
@@ -213,8 +225,22 @@ def test_polygons_are_validated_in_their_family_tests():
         assert any("integra" in n for n in names)
 
 
+def _instances(function):
+    """How many tests pytest makes of a function (the product of its parametrize lists)."""
+    count = 1
+    for mark in getattr(function, "pytestmark", []):
+        if mark.name == "parametrize":
+            count *= len(mark.args[1])
+    return count
+
+
 def test_chi2_suite_size_and_level():
-    """The Sidak level is what the docstring says, over every chi-square test above."""
-    m = len(CHI2_CASES)
+    """The Sidak level is what the docstring says, over every chi-square test of a correct
+    sampler: those above and those of the family files."""
+    import importlib
+    family = sum(_instances(getattr(importlib.import_module(m), f))
+                 for m, names in FAMILY_CHI2.items() for f in names)
+    assert family == N_FAMILY_CHI2, f"the family files have {family} chi-square tests"
+    m = len(CHI2_CASES) + N_FAMILY_CHI2
     assert m >= 40
     assert math.isclose(1 - (1 - ALPHA_TEST) ** m, ALPHA, rel_tol=1e-9)
