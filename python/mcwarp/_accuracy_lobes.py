@@ -17,50 +17,13 @@ import math
 import mpmath
 
 mp = mpmath.mp
+from ._mp import _az_unit, _clamp01, _clamp_open, _cone_t, _frame, _polar, _to_local, _to_world, _unit  # noqa: F401
 
 # --------------------------------------------------------------------------- helpers
 
 
 def _mpf(x):
     return mpmath.mpf(x)
-
-
-def _clamp01(u):
-    return min(max(u, _mpf(0)), _mpf(1))
-
-
-def _clamp_open(u, P):
-    return min(max(u, _mpf(0)), P.one_minus)
-
-
-def _az_unit(phi, P):
-    u = phi / (2 * mp.pi)
-    return _clamp_open(u + 1 if u < 0 else u, P)
-
-
-def _polar(s, z, phi):
-    return [s * mpmath.cos(phi), s * mpmath.sin(phi), z]
-
-
-def _unit(w):
-    n = mpmath.sqrt(sum(c * c for c in w))
-    return [c / n for c in w]
-
-
-def _frame(n):
-    """The Duff et al. 2017 frame (s, t, n) of a unit n, exactly."""
-    sign = _mpf(1) if n[2] >= 0 else _mpf(-1)
-    a = -1 / (sign + n[2])
-    b = n[0] * n[1] * a
-    return ([1 + sign * n[0] * n[0] * a, sign * b, -sign * n[0]], [b, sign + n[1] * n[1] * a, -n[1]], n)
-
-
-def _to_world(f, v):
-    return [v[0] * f[0][i] + v[1] * f[1][i] + v[2] * f[2][i] for i in range(3)]
-
-
-def _to_local(f, w):
-    return [sum(w[i] * f[k][i] for i in range(3)) for k in range(3)]
 
 
 def _axis_of(q):
@@ -188,10 +151,6 @@ def _ea_inv(w, P):
 
 #: The angular slack of the axis forms' support test, in ulps of 1 (MCW__CONE_ANGLE_SLACK).
 CONE_ANGLE_SLACK = 4
-
-
-def _cone_t(alpha):
-    return 2 * mpmath.sin(alpha / 2) ** 2
 
 
 def _cap_axis_fwd(u, t_max, two_minus, axis, P):

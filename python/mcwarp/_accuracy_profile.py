@@ -22,23 +22,11 @@ import math
 import mpmath
 
 mp = mpmath.mp
+from ._mp import _az_unit, _clamp01, _clamp_open  # noqa: F401
 DIGITS = 50
 
 #: The smallest u of the normal maps (u = 0 is clamped to it in both precisions).
 U_MIN = mpmath.mpf(2) ** -122
-
-
-def _clamp_open(u, P):
-    return min(max(u, mpmath.mpf(0)), P.one_minus)
-
-
-def _clamp01(u):
-    return min(max(u, mpmath.mpf(0)), mpmath.mpf(1))
-
-
-def _az_unit(phi, P):
-    u = phi / (2 * mp.pi)
-    return _clamp_open(u + 1 if u < 0 else u, P)
 
 
 def _mpf(v):

@@ -33,6 +33,7 @@ import mpmath
 import numpy as np
 
 mp = mpmath.mp
+from ._mp import _clamp_open  # noqa: F401
 STEM = "square_to_spherical_rectangle"
 INVERSE = "spherical_rectangle_to_square"
 
@@ -131,10 +132,6 @@ def geometry(q):
     if key not in _CACHE:
         _CACHE[key] = Rect(q)
     return _CACHE[key]
-
-
-def _clamp_open(u, P):
-    return min(max(u, mpmath.mpf(0)), P.one_minus)
 
 
 def _forward(u, q, P):

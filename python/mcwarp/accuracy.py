@@ -47,6 +47,8 @@ import numpy as np
 import mcwarp
 
 mp = mpmath.mp
+
+from ._mp import _az_unit, _clamp01, _clamp_open, _cone_t, _frame, _polar, _to_local, _to_world, _unit  # noqa: E402,F401
 DIGITS = 50
 
 PHONG_EXPONENTS = (0.0, 1e-6, 0.5, 1.0, 10.0, 1e3, 1e6, 1e9, 1e12)
@@ -77,44 +79,6 @@ class _Prec:
         self.sqrt_min = mpmath.mpf(2) ** (-63 if tag == "f32" else -511)
         self.slack = 8 * self.eps
         self.tiny = mpmath.mpf(2) ** (-126 if tag == "f32" else -1022)
-
-
-def _clamp01(u):
-    return min(max(u, mpmath.mpf(0)), mpmath.mpf(1))
-
-
-def _clamp_open(u, P):
-    return min(max(u, mpmath.mpf(0)), P.one_minus)
-
-
-def _az_unit(phi, P):
-    u = phi / (2 * mp.pi)
-    return _clamp_open(u + 1 if u < 0 else u, P)
-
-
-def _polar(s, z, phi):
-    return [s * mpmath.cos(phi), s * mpmath.sin(phi), z]
-
-
-def _unit(w):
-    n = mpmath.sqrt(sum(c * c for c in w))
-    return [c / n for c in w]
-
-
-def _frame(n):
-    """The Duff et al. 2017 frame (s, t, n), exactly."""
-    sign = mpmath.mpf(1) if n[2] >= 0 else mpmath.mpf(-1)
-    a = -1 / (sign + n[2])
-    b = n[0] * n[1] * a
-    return ([1 + sign * n[0] * n[0] * a, sign * b, -sign * n[0]], [b, sign + n[1] * n[1] * a, -n[1]], n)
-
-
-def _to_world(f, v):
-    return [v[0] * f[0][i] + v[1] * f[1][i] + v[2] * f[2][i] for i in range(3)]
-
-
-def _to_local(f, w):
-    return [sum(w[i] * f[k][i] for i in range(3)) for k in range(3)]
 
 
 def _one_minus_cos(w, axis):
@@ -211,10 +175,6 @@ def _axis_fwd(u, n, axis, P):
 def _cap_fwd(u, t_max, P):
     t = _clamp_open(u[0], P) * t_max
     return _polar(mpmath.sqrt(t * (2 - t)), 1 - t, 2 * mp.pi * _clamp01(u[1]))
-
-
-def _cone_t(alpha):
-    return 2 * mpmath.sin(alpha / 2) ** 2
 
 
 def _cos_z(w):
