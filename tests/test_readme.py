@@ -38,3 +38,22 @@ def test_c_example_compiles_warning_free_and_runs(tmp_path):
                     "-I", os.path.join(ROOT, "csrc"), str(src), "-lm", "-o", str(exe)], check=True)
     out = subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout
     assert abs(float(out) - math.pi) < 1e-5  # cosine sampling of a uniform sky: zero variance
+
+
+@pytest.mark.skipif(shutil.which("cc") is None, reason="no C compiler")
+def test_c_triangle_light_example_compiles_warning_free_and_matches_lambert(tmp_path):
+    """The README's spherical-triangle example: prepared once, sampled by a lattice, equal
+    to Lambert's closed form for a triangle light."""
+    from mcwarp import report
+    (code,) = [b for b in blocks("c") if "triangle_light" in b]
+    verts = report._polygon_light("triangle", 2.0)
+    args = ", ".join("mcw_make_vec3_f64(%r, %r, %r)" % tuple(float(c) for c in v) for v in verts)
+    src = tmp_path / "light.c"
+    src.write_text(code + '\n#include <stdio.h>\nint main(void) { printf("%.17g\\n", triangle_light('
+                   + args + ', 100000)); return 0; }\n')
+    exe = tmp_path / "light"
+    subprocess.run(["cc", "-std=c99", "-Wall", "-Wextra", "-Wpedantic", "-Werror", "-Wdouble-promotion",
+                    "-I", os.path.join(ROOT, "csrc"), str(src), "-lm", "-o", str(exe)], check=True)
+    out = float(subprocess.run([str(exe)], check=True, capture_output=True, text=True).stdout)
+    exact = report._lambert_irradiance(verts, 1.0)
+    assert math.isfinite(out) and abs(out / exact - 1) < 1e-4, (out, exact)

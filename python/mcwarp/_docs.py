@@ -29,7 +29,9 @@ def table():
         "|---|---|---|---|---|---|",
     ]
     for w in REGISTRY:
-        params = ", ".join(f"`{p.name}`: {p.range}" for p in w.params) or "none"
+        params = ", ".join(f"`{p.name}`: {p.range}"
+                           + ("" if p.default is _NO_DEFAULT else f" (default {p.default})")
+                           for p in w.params) or "none"
         inverse = f"`{w.inverse_name}`" if w.has_inverse else "none"
         lines.append(
             f"| `{w.stem}` | {w.doc} | {_MEASURE[w.measure]} (`{w.pdf_name}`) | {params} "
