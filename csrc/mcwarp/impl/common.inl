@@ -122,3 +122,18 @@ static inline int MCW_FN(mcw__bad_x2)(MCW_VEC2 v) { return !(isfinite(v.x) && is
 static inline int MCW_FN(mcw__bad_x3)(MCW_VEC3 v) {
     return !(isfinite(v.x) && isfinite(v.y) && isfinite(v.z));
 }
+
+/* Error-free transformations (for the setups of the spherical polygons): a + b and a b
+ * as *hi + *lo exactly.  TwoSum (Knuth; any rounding to nearest, no branch) and TwoProd
+ * by a fused multiply-add (exact barring underflow).  a and b are read before *hi and
+ * *lo are written, so they may alias the outputs. */
+static inline void MCW_FN(mcw__two_sum)(MCW_T a, MCW_T b, MCW_T *hi, MCW_T *lo) {
+    MCW_T s = a + b, bb = s - a;
+    *hi = s;
+    *lo = (a - (s - bb)) + (b - bb);
+}
+static inline void MCW_FN(mcw__two_prod)(MCW_T a, MCW_T b, MCW_T *hi, MCW_T *lo) {
+    MCW_T q = a * b;
+    *hi = q;
+    *lo = MCW_FMA(a, b, -q);
+}

@@ -7,7 +7,10 @@
  *   MCW_FN(name)      name_f32 / name_f64        MCW_FN_N(name)  name_f32_n / name_f64_n
  *   MCW_R(lit)        a literal of the real type (1.5 -> 1.5f in float32)
  *   MCW_VEC2/3/4, MCW_FRAME   the vector and frame types of this precision
- *   MCW_SQRT, MCW_EXP, ...  the libm functions of this precision
+ *   MCW_SQRT, MCW_EXP, ...  the libm functions of this precision (MCW_FMA is C99 fma:
+ *                     exact products for error-free transformations, correct whatever
+ *                     the compiler's contraction setting; software where the CPU has none)
+ *   MCW_MIN_NORMAL    the smallest normal number (2^-126 / 2^-1022)
  *   MCW_EPS           machine epsilon (2^-23 / 2^-52)
  *   MCW_ONE_MINUS_EPS the largest value below 1 (1 - 2^-24 / 1 - 2^-53)
  *   MCW_U32_BITS/SCALE  how many top bits of a 32-bit integer a unit-interval value
@@ -42,6 +45,11 @@
 #define MCW_ATAN2 atan2f
 #define MCW_FABS fabsf
 #define MCW_COPYSIGN copysignf
+#define MCW_FMA fmaf
+#define MCW_LDEXP ldexpf
+#define MCW_FREXP frexpf
+#define MCW_ILOGB ilogbf
+#define MCW_MIN_NORMAL 0x1p-126f
 #define MCW_EPS 0x1p-23f
 #define MCW_ONE_MINUS_EPS 0x1.fffffep-1f
 #define MCW_SQRT_MIN 0x1p-63f
@@ -66,6 +74,11 @@
 #define MCW_ATAN2 atan2
 #define MCW_FABS fabs
 #define MCW_COPYSIGN copysign
+#define MCW_FMA fma
+#define MCW_LDEXP ldexp
+#define MCW_FREXP frexp
+#define MCW_ILOGB ilogb
+#define MCW_MIN_NORMAL 0x1p-1022
 #define MCW_EPS 0x1p-52
 #define MCW_ONE_MINUS_EPS 0x1.fffffffffffffp-1
 #define MCW_SQRT_MIN 0x1p-511

@@ -18,6 +18,11 @@
 #undef MCW_ATAN2
 #undef MCW_FABS
 #undef MCW_COPYSIGN
+#undef MCW_FMA
+#undef MCW_LDEXP
+#undef MCW_FREXP
+#undef MCW_ILOGB
+#undef MCW_MIN_NORMAL
 #undef MCW_EPS
 #undef MCW_ONE_MINUS_EPS
 #undef MCW_SQRT_MIN

@@ -97,17 +97,11 @@
  */
 
 #if MCW_PREC == 32
-#define MCW__RECT_FMA fmaf
-#define MCW__RECT_FREXP frexpf
-#define MCW__RECT_LDEXP ldexpf
 #define MCW__RECT_CONV 0x1p-14f      /* Halley: stop when the step is below this of d */
 #define MCW__RECT_Z_MIN 0x1p-55f     /* smallest height z0 (coordinates scaled to <= 1) */
 #define MCW__RECT_OMEGA_MIN 0x1p-100f /* smallest solid angle: 2^23 ulps above underflow */
 #define MCW__RECT_FLOOR 0x1p-60f
 #else
-#define MCW__RECT_FMA fma
-#define MCW__RECT_FREXP frexp
-#define MCW__RECT_LDEXP ldexp
 #define MCW__RECT_CONV 0x1p-28
 #define MCW__RECT_Z_MIN 0x1p-503
 #define MCW__RECT_OMEGA_MIN 0x1p-967
@@ -137,20 +131,6 @@ typedef struct MCW_FN(mcw_spherical_rectangle) {
 
 /* ------------------------------------------------------------------ exact arithmetic */
 
-/* a + b = s + *err exactly (Knuth's TwoSum; any rounding-to-nearest, no branch). */
-static inline MCW_T MCW_FN(mcw__rect_two_sum)(MCW_T a, MCW_T b, MCW_T *err) {
-    MCW_T s = a + b, bb = s - a;
-    *err = (a - (s - bb)) + (b - bb);
-    return s;
-}
-
-/* a * b = p + *err exactly (barring underflow), by a fused multiply-add. */
-static inline MCW_T MCW_FN(mcw__rect_two_prod)(MCW_T a, MCW_T b, MCW_T *err) {
-    MCW_T p = a * b;
-    *err = MCW__RECT_FMA(a, b, -p);
-    return p;
-}
-
 /* The sum of p[0 .. n-1] (n >= 1) as if computed in three times the working precision and
  * rounded (Ogita, Rump & Oishi, "Accurate sum and dot product", SIAM J. Sci. Comput. 26(6),
  * 2005, SumK with K = 3): two error-free sweeps, then a plain sum.  p is overwritten. */
@@ -158,7 +138,7 @@ static inline MCW_T MCW_FN(mcw__rect_sum3)(MCW_T *p, int n) {
     int i, k;
     MCW_T s = 0;
     for (k = 0; k < 2; ++k)
-        for (i = 1; i < n; ++i) p[i] = MCW_FN(mcw__rect_two_sum)(p[i], p[i - 1], &p[i - 1]);
+        for (i = 1; i < n; ++i) MCW_FN(mcw__two_sum)(p[i], p[i - 1], &p[i], &p[i - 1]);
     for (i = 0; i < n - 1; ++i) s += p[i];
     return s + p[n - 1];
 }
@@ -166,9 +146,9 @@ static inline MCW_T MCW_FN(mcw__rect_sum3)(MCW_T *p, int n) {
 /* The six exact terms of a.b (products and their errors) appended to t at *n. */
 static inline void MCW_FN(mcw__rect_dot_terms)(MCW_VEC3 a, MCW_VEC3 b, MCW_T scale, MCW_T *t,
                                                int *n) {
-    t[*n] = MCW_FN(mcw__rect_two_prod)(a.x, scale * b.x, &t[*n + 1]);
-    t[*n + 2] = MCW_FN(mcw__rect_two_prod)(a.y, scale * b.y, &t[*n + 3]);
-    t[*n + 4] = MCW_FN(mcw__rect_two_prod)(a.z, scale * b.z, &t[*n + 5]);
+    MCW_FN(mcw__two_prod)(a.x, scale * b.x, &t[*n], &t[*n + 1]);
+    MCW_FN(mcw__two_prod)(a.y, scale * b.y, &t[*n + 2], &t[*n + 3]);
+    MCW_FN(mcw__two_prod)(a.z, scale * b.z, &t[*n + 4], &t[*n + 5]);
     *n += 6;
 }
 
@@ -253,7 +233,7 @@ static inline MCW_T MCW_FN(mcw__rect_dh)(MCW_T ya, MCW_T yb, MCW_T w, MCW_T ra, 
 /* a b - c d to 1.5 ulps (Kahan's algorithm, by fused multiply-adds). */
 static inline MCW_T MCW_FN(mcw__rect_dop)(MCW_T a, MCW_T b, MCW_T c, MCW_T d) {
     MCW_T cd = c * d;
-    return MCW__RECT_FMA(a, b, -cd) + MCW__RECT_FMA(-c, d, cd);
+    return MCW_FMA(a, b, -cd) + MCW_FMA(-c, d, cd);
 }
 
 /* ------------------------------------------------------------------ preparation */
@@ -290,8 +270,8 @@ static inline int MCW_FN(mcw__rect_unit_scale)(MCW_VEC3 *v, int *k) {
     m = MCW_FABS(v->y) > m ? MCW_FABS(v->y) : m;
     m = MCW_FABS(v->z) > m ? MCW_FABS(v->z) : m;
     if (!(m > 0)) return 0;
-    (void)MCW__RECT_FREXP(m, k);
-    v->x = MCW__RECT_LDEXP(v->x, -*k), v->y = MCW__RECT_LDEXP(v->y, -*k), v->z = MCW__RECT_LDEXP(v->z, -*k);
+    (void)MCW_FREXP(m, k);
+    v->x = MCW_LDEXP(v->x, -*k), v->y = MCW_LDEXP(v->y, -*k), v->z = MCW_LDEXP(v->z, -*k);
     return 1;
 }
 
@@ -324,8 +304,8 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
     }
     if (!(m > 0)) return refused;
     /* scale by a power of two (exact) so that the largest coordinate is in [0.5, 1) */
-    (void)MCW__RECT_FREXP(m, &expo);
-    scale = MCW__RECT_LDEXP(MCW_R(1.0), -expo);
+    (void)MCW_FREXP(m, &expo);
+    scale = MCW_LDEXP(MCW_R(1.0), -expo);
     for (i = 0; i < 9; ++i) v[i] *= scale;
     s = MCW_FN(mcw_make_vec3)(v[0], v[1], v[2]);
     ex = MCW_FN(mcw_make_vec3)(v[3], v[4], v[5]);
@@ -352,9 +332,9 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
         MCW_T comp[3];
         for (i = 0; i < 3; ++i) {
             int j = (i + 1) % 3, l = (i + 2) % 3;
-            e[0] = MCW_FN(mcw__rect_two_prod)(a[j], b[l], &e[1]);
-            e[2] = MCW_FN(mcw__rect_two_prod)(-a[l], b[j], &e[3]);
-            for (k = 0; k < 4; ++k) t[n + 2 * k] = MCW_FN(mcw__rect_two_prod)(sv[i], e[k], &t[n + 2 * k + 1]);
+            MCW_FN(mcw__two_prod)(a[j], b[l], &e[0], &e[1]);
+            MCW_FN(mcw__two_prod)(-a[l], b[j], &e[2], &e[3]);
+            for (k = 0; k < 4; ++k) MCW_FN(mcw__two_prod)(sv[i], e[k], &t[n + 2 * k], &t[n + 2 * k + 1]);
             n += 8;
             comp[i] = MCW_FN(mcw__rect_sum3)(e, 4);
         }
@@ -375,13 +355,13 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
      * x0 + |ex|, whose rounding, eps |x0|, is large next to a small x1) */
     n = 0;
     MCW_FN(mcw__rect_dot_terms)(s, ex, MCW_R(1.0), t, &n);
-    MCW_FN(mcw__rect_dot_terms)(ex, ex, MCW__RECT_LDEXP(MCW_R(1.0), kx), t, &n);
+    MCW_FN(mcw__rect_dot_terms)(ex, ex, MCW_LDEXP(MCW_R(1.0), kx), t, &n);
     x1 = MCW_FN(mcw__rect_sum3)(t, n) / lx;
     n = 0;
     MCW_FN(mcw__rect_dot_terms)(s, ey, MCW_R(1.0), t, &n);
     MCW_FN(mcw__rect_dot_terms)(s, ex, -c, t, &n);
-    MCW_FN(mcw__rect_dot_terms)(ey, ey, MCW__RECT_LDEXP(MCW_R(1.0), ky), t, &n);
-    MCW_FN(mcw__rect_dot_terms)(ex, ey, -c * MCW__RECT_LDEXP(MCW_R(1.0), ky), t, &n);
+    MCW_FN(mcw__rect_dot_terms)(ey, ey, MCW_LDEXP(MCW_R(1.0), ky), t, &n);
+    MCW_FN(mcw__rect_dot_terms)(ex, ey, -c * MCW_LDEXP(MCW_R(1.0), ky), t, &n);
     y1 = MCW_FN(mcw__rect_sum3)(t, n) / wy;
 
     r.ax = MCW_FN(mcw_make_vec3)(ex.x / lx, ex.y / lx, ex.z / lx);
@@ -390,8 +370,8 @@ static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC
     nn = h > 0 ? nn : -nn;
     r.az = MCW_FN(mcw_make_vec3)(nh.x / nn, nh.y / nn, nh.z / nn);
     /* the edge lengths back in the common scale */
-    lx = MCW__RECT_LDEXP(lx, kx);
-    wy = MCW__RECT_LDEXP(wy, ky);
+    lx = MCW_LDEXP(lx, kx);
+    wy = MCW_LDEXP(wy, ky);
     if (!(z0 >= MCW__RECT_Z_MIN && lx >= MCW__RECT_Z_MIN && wy >= MCW__RECT_Z_MIN &&
           isfinite(x0) && isfinite(y0) && isfinite(x1) && isfinite(y1)))
         return refused;
@@ -670,9 +650,6 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_rectangle_to_square)(MCW_VEC3 w,
     return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(u0), MCW_FN(mcw__clamp_open)(u1));
 }
 
-#undef MCW__RECT_FMA
-#undef MCW__RECT_FREXP
-#undef MCW__RECT_LDEXP
 #undef MCW__RECT_CONV
 #undef MCW__RECT_Z_MIN
 #undef MCW__RECT_OMEGA_MIN

@@ -25,18 +25,6 @@
  * ill-conditioned there; the C tests compare it only away from u.x = 0).
  */
 
-#if MCW_PREC == 32
-#define MCW__FMA fmaf
-#define MCW__ILOGB ilogbf
-#define MCW__LDEXP ldexpf
-#define MCW__MIN_NORMAL 0x1p-126f
-#else
-#define MCW__FMA fma
-#define MCW__ILOGB ilogb
-#define MCW__LDEXP ldexp
-#define MCW__MIN_NORMAL 0x1p-1022
-#endif
-
 /* ------------------------------------------------------------------ vector helpers */
 
 static inline MCW_VEC3 MCW_FN(mcw__add3)(MCW_VEC3 a, MCW_VEC3 b) {
@@ -67,8 +55,8 @@ static inline MCW_T MCW_FN(mcw__max_abs3)(MCW_VEC3 a) {
  * relative error <= 2u). */
 static inline MCW_T MCW_FN(mcw__diff_of_products)(MCW_T a, MCW_T b, MCW_T c, MCW_T d) {
     MCW_T w = c * d;
-    MCW_T err = MCW__FMA(-c, d, w); /* w - c d, exactly */
-    MCW_T f = MCW__FMA(a, b, -w);
+    MCW_T err = MCW_FMA(-c, d, w); /* w - c d, exactly */
+    MCW_T f = MCW_FMA(a, b, -w);
     return f + err;
 }
 
@@ -88,10 +76,10 @@ static inline MCW_T MCW_FN(mcw__dot3_acc)(MCW_VEC3 a, MCW_VEC3 b) {
     av[0] = a.x; av[1] = a.y; av[2] = a.z;
     bv[0] = b.x; bv[1] = b.y; bv[2] = b.z;
     p = av[0] * bv[0];
-    s = MCW__FMA(av[0], bv[0], -p);
+    s = MCW_FMA(av[0], bv[0], -p);
     for (i = 1; i < 3; ++i) {
         MCW_T h = av[i] * bv[i];
-        MCW_T r = MCW__FMA(av[i], bv[i], -h);
+        MCW_T r = MCW_FMA(av[i], bv[i], -h);
         MCW_T t = p + h;
         MCW_T z = t - p;
         s += ((p - (t - z)) + (h - z)) + r;
@@ -100,20 +88,13 @@ static inline MCW_T MCW_FN(mcw__dot3_acc)(MCW_VEC3 a, MCW_VEC3 b) {
     return p + s;
 }
 
-/* a + b = *hi + *lo exactly (Knuth's TwoSum). */
-static inline void MCW_FN(mcw__two_sum)(MCW_T a, MCW_T b, MCW_T *hi, MCW_T *lo) {
-    MCW_T s = a + b, bb = s - a;
-    *hi = s;
-    *lo = (a - (s - bb)) + (b - bb);
-}
-
 /* Sum of n products a[i] b[i] as if computed in twice the working precision (Dot2, as
  * mcw__dot3_acc), returned as hi + lo (hi the rounded result). */
 static inline MCW_T MCW_FN(mcw__dotn_dw)(const MCW_T *a, const MCW_T *b, int n, MCW_T *lo) {
-    MCW_T p = a[0] * b[0], s = MCW__FMA(a[0], b[0], -p), hi;
+    MCW_T p = a[0] * b[0], s = MCW_FMA(a[0], b[0], -p), hi;
     int i;
     for (i = 1; i < n; ++i) {
-        MCW_T h = a[i] * b[i], r = MCW__FMA(a[i], b[i], -h), t, z;
+        MCW_T h = a[i] * b[i], r = MCW_FMA(a[i], b[i], -h), t, z;
         MCW_FN(mcw__two_sum)(p, h, &t, &z);
         s += z + r;
         p = t;
@@ -141,7 +122,7 @@ static inline MCW_FN(mcw__dw) MCW_FN(mcw__dw_add)(MCW_FN(mcw__dw) a, MCW_FN(mcw_
 }
 static inline MCW_FN(mcw__dw) MCW_FN(mcw__dw_mul)(MCW_FN(mcw__dw) a, MCW_FN(mcw__dw) b) {
     MCW_T p = a.hi * b.hi;
-    MCW_T e = MCW__FMA(a.hi, b.hi, -p) + (a.hi * b.lo + a.lo * b.hi);
+    MCW_T e = MCW_FMA(a.hi, b.hi, -p) + (a.hi * b.lo + a.lo * b.hi);
     return MCW_FN(mcw__dw_make)(p, e);
 }
 /* |p|^2 and |p| of a vector, as double-words (the root corrected by one Newton step). */
@@ -153,7 +134,7 @@ static inline MCW_FN(mcw__dw) MCW_FN(mcw__dw_norm)(MCW_VEC3 p, MCW_FN(mcw__dw) *
     sq->hi = h;
     sq->lo = lo;
     r.hi = MCW_SQRT(h);
-    r.lo = r.hi > 0 ? (MCW__FMA(-r.hi, r.hi, h) + lo) / (2 * r.hi) : MCW_R(0.0);
+    r.lo = r.hi > 0 ? (MCW_FMA(-r.hi, r.hi, h) + lo) / (2 * r.hi) : MCW_R(0.0);
     return MCW_FN(mcw__dw_make)(r.hi, r.lo);
 }
 static inline MCW_FN(mcw__dw) MCW_FN(mcw__dw_dot)(MCW_VEC3 a, MCW_VEC3 b) {
@@ -182,8 +163,8 @@ static inline MCW_T MCW_FN(mcw__triple_acc)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p
     for (i = 0; i < 3; ++i) {
         int j = (i + 1) % 3, k = (i + 2) % 3;
         /* n_i = e1_j e2_k - e1_k e2_j */
-        MCW_T x1 = eh[0][j] * eh[1][k], r1 = MCW__FMA(eh[0][j], eh[1][k], -x1);
-        MCW_T x2 = eh[0][k] * eh[1][j], r2 = MCW__FMA(eh[0][k], eh[1][j], -x2);
+        MCW_T x1 = eh[0][j] * eh[1][k], r1 = MCW_FMA(eh[0][j], eh[1][k], -x1);
+        MCW_T x2 = eh[0][k] * eh[1][j], r2 = MCW_FMA(eh[0][k], eh[1][j], -x2);
         MCW_T hi, lo;
         MCW_FN(mcw__two_sum)(x1, -x2, &hi, &lo);
         lo += (r1 - r2) + ((eh[0][j] * el[1][k] + el[0][j] * eh[1][k]) -
@@ -271,7 +252,7 @@ static inline int MCW_FN(mcw_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 
     MCW_T big = MCW_FN(mcw__max_abs3)(p0), inv_len;
     MCW_VEC3 nh;
     int ok = MCW_FN(mcw__finite3)(p0) && MCW_FN(mcw__finite3)(p1) && MCW_FN(mcw__finite3)(p2) &&
-             isfinite(len) && len >= MCW__MIN_NORMAL && isfinite(2 / len) &&
+             isfinite(len) && len >= MCW_MIN_NORMAL && isfinite(2 / len) &&
              len / l1 / l2 > MCW_SUPPORT_SLACK;
     if (!ok) {
         MCW_VEC3 nan3 = MCW_FN(mcw_make_vec3)(MCW_NAN, MCW_NAN, MCW_NAN);
@@ -491,7 +472,7 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     ok = ok && big > 0;
     if (ok) {
         /* exact scaling: the largest coordinate in [1, 2) */
-        scale = MCW__LDEXP(MCW_R(1.0), -MCW__ILOGB(big));
+        scale = MCW_LDEXP(MCW_R(1.0), -MCW_ILOGB(big));
         p0 = MCW_FN(mcw__scale3)(p0, scale);
         p1 = MCW_FN(mcw__scale3)(p1, scale);
         p2 = MCW_FN(mcw__scale3)(p2, scale);
@@ -518,7 +499,7 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
         r1 = s1.hi;
         r2 = s2.hi;
     }
-    ok = ok && n0 >= MCW__MIN_NORMAL && n1 >= MCW__MIN_NORMAL && n2 >= MCW__MIN_NORMAL;
+    ok = ok && n0 >= MCW_MIN_NORMAL && n1 >= MCW_MIN_NORMAL && n2 >= MCW_MIN_NORMAL;
     e1 = MCW_FN(mcw__sub3)(p1, p0);
     trip = MCW_FN(mcw__triple_acc)(p0, p1, p2);
     a = MCW_FN(mcw__scale3)(p0, 1 / r0);
@@ -594,7 +575,7 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     out->m = m_min > MCW_R(0.0625) * mm ? m : MCW_FN(mcw_make_vec3)(0, 0, 0);
     /* validity: omega representable with a finite reciprocal and room below it for the
      * scaled equations, and, without the hemisphere test, every height above 4 slacks */
-    ok = ok && omega >= 16 * MCW__MIN_NORMAL && isfinite(out->inv_t) &&
+    ok = ok && omega >= 16 * MCW_MIN_NORMAL && isfinite(out->inv_t) &&
          isfinite(out->cot_half[0]) && isfinite(out->cot_half[1]) && isfinite(out->kt[0]) &&
          isfinite(out->kt[1]) && (m_min > MCW_R(0.0625) * mm || abs_t > 4 * MCW_SUPPORT_SLACK * l_max);
     if (!ok) {
@@ -796,7 +777,3 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_triangle_to_square)(MCW_VEC3 w,
 }
 
 #undef MCW__SEL
-#undef MCW__FMA
-#undef MCW__ILOGB
-#undef MCW__LDEXP
-#undef MCW__MIN_NORMAL
