@@ -645,50 +645,9 @@ def test_inverse_round_trip(stem, params, dtype):
 
 # --------------------------------------------------------------------------- accuracy in ulps
 
-STIFF_ROWS = {
-    "square_to_von_mises_fisher": ("kappa=0", "kappa=1e-08", "kappa=1e-06", "kappa=10", "kappa=1e+07"),
-    "square_to_von_mises_fisher_axis": ("kappa=1e+07, axis trap", "kappa=0, axis near -z"),
-    "square_to_henyey_greenstein": ("g=-0.9999", "g=-1e-06", "g=0", "g=1e-06", "g=0.5", "g=0.9999"),
-    "square_to_henyey_greenstein_axis": ("g=-0.9999, axis trap", "g=0.9999, axis near -z"),
-    "square_to_uniform_sphere_equal_area": ("",),
-    "square_to_uniform_cone_axis": ("alpha=1e-07, axis trap", "alpha=0.001, axis trap",
-                                    "alpha=3.14, axis trap", "alpha=1e-07, axis -z"),
-    "square_to_uniform_cap_axis": ("t=5e-15 (alpha=1e-07), axis trap", "t=2 (alpha=3.14), axis near -z"),
-}
-STIFF = [row for row in L.SWEEPS if row[1] in STIFF_ROWS[row[0]]]
-
-
-@pytest.fixture
-def harness(monkeypatch):
-    """mcwarp.accuracy with this module's references wired in (the lead wires them for good)."""
-    for stem, ref in L.REFERENCES.items():
-        monkeypatch.setitem(A.REFERENCES, stem, ref)
-    base = A.lobe_axis
-
-    def lobe_axis(stem, params):
-        if stem in L.REFERENCES:
-            axis = L.lobe_axis(stem, params)
-            return axis if axis is not None else [mpmath.mpf(0), mpmath.mpf(0), mpmath.mpf(1)]
-        return base(stem, params)
-
-    monkeypatch.setattr(A, "lobe_axis", lobe_axis)
-    return A
-
-
-@pytest.mark.parametrize("tag", ["f32", "f64"])
-@pytest.mark.parametrize("stem, label, params", STIFF, ids=[f"{s[10:]}[{lab}]" for s, lab, _ in STIFF])
-def test_accuracy_at_the_stiff_rows(harness, stem, label, params, tag):
-    """Against the 50-digit references: angle and component <= 4 ulps of 1, sin(theta)
-    <= 8 ulps relative, pdf <= 16 ulps relative, inverse <= 8 ulps, except where
-    _accuracy_lobes.limit names the conditioning that forbids it; no NaN/Inf, no pdf 0
-    at a sample, no u outside [0, 1) anywhere."""
-    r = harness.measure(stem, label, params, tag, n_random=8)
-    assert r.bad == [], r.bad
-    for metric, bound in harness.BOUNDS.items():
-        errors = getattr(r, metric)
-        assert np.all(np.isfinite(errors)), metric
-        if errors.size and L.limit(stem, label, tag, metric) is None:
-            assert errors.max() <= bound, f"{metric}: {errors.max():.3g} ulps > {bound}"
+# Every row of _accuracy_lobes.SWEEPS (the stiff ones included: vMF kappa 0 ... 1e7, HG
+# g = +-0.9999 and 1e-6, cones of 1e-7 rad about the trap axis ...) is checked against its
+# bounds by tests/test_accuracy.py, which mcwarp.accuracy wires to these references.
 
 
 @pytest.mark.parametrize("tag", ["f32", "f64"])
@@ -696,7 +655,7 @@ def test_accuracy_at_the_stiff_rows(harness, stem, label, params, tag):
     ("square_to_henyey_greenstein_axis", (0.9999, TRAP_AXIS)),
     ("square_to_henyey_greenstein_axis", (-0.9999, TRAP_AXIS)),
     ("square_to_von_mises_fisher_axis", (1e5, TRAP_AXIS))])
-def test_axis_pdf_is_accurate_about_the_axis_the_code_uses(harness, monkeypatch, stem, params, tag):
+def test_axis_pdf_is_accurate_about_the_axis_the_code_uses(monkeypatch, stem, params, tag):
     """The pdf notes for sharp lobes about an arbitrary axis are the axis' rounding, not
     the pdf: with the reference about the axis as mcw__param_axis normalises it in the
     working precision, the HG pdf is within 16 ulps at g = +-0.9999 and the vMF pdf
@@ -709,6 +668,6 @@ def test_axis_pdf_is_accurate_about_the_axis_the_code_uses(harness, monkeypatch,
         return L._unit([mpmath.mpf(float(c)) for c in a / n])
 
     monkeypatch.setattr(L, "_axis_of", axis_wp)
-    r = harness.measure(stem, "", params, tag, n_random=32)
+    r = A.measure(stem, "", params, tag, n_random=32)
     assert r.bad == []
     assert r.pdf.max() <= (16 if "henyey" in stem else 128), r.pdf.max()
