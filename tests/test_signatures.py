@@ -1,7 +1,8 @@
 """Python functions that read like Python: real signatures, keywords, the type stub, byte order.
 
 Every generated registry function is checked: its ``inspect.signature`` names the point and
-the shape parameters in registry order, then the keyword-only ``out`` and ``dtype``;
+the shape parameters in registry order, then the keyword-only ``out``, ``dtype`` and
+``threads``;
 positional and keyword calls give identical bits; byte-swapped input (``'>f8'`` on a
 little-endian machine, as read from some files) gives the same bits as native input; and the
 stub file that type checkers read (``mcwarp/__init__.pyi``) is the generated one and declares
@@ -34,11 +35,11 @@ def _input(case, fn, dtype=np.float64):
 def test_signature_names_the_parameters_in_registry_order(warp, fn):
     sig = inspect.signature(fn)
     names = list(sig.parameters)
-    assert names[1:-2] == [p.name for p in warp.params]
-    assert names[-2:] == ["out", "dtype"]
+    assert names[1:-3] == [p.name for p in warp.params]
+    assert names[-3:] == ["out", "dtype", "threads"]
     kinds = [p.kind for p in sig.parameters.values()]
-    assert kinds[:-2] == [inspect.Parameter.POSITIONAL_OR_KEYWORD] * (len(names) - 2)
-    assert kinds[-2:] == [inspect.Parameter.KEYWORD_ONLY] * 2
+    assert kinds[:-3] == [inspect.Parameter.POSITIONAL_OR_KEYWORD] * (len(names) - 3)
+    assert kinds[-3:] == [inspect.Parameter.KEYWORD_ONLY] * 3
     for p in warp.params:
         assert sig.parameters[p.name].default is p.default
     assert fn.__name__ in mcwarp.__all__ and getattr(mcwarp, fn.__name__) is fn

@@ -8,11 +8,16 @@ output and maps status codes to exceptions.
 """
 from __future__ import annotations
 
+import concurrent.futures
+import contextlib
 import dataclasses
 import inspect
 import math
 import numbers
 import operator
+import os
+import threading
+import types
 
 import numpy as np
 
@@ -229,15 +234,172 @@ def _make_function(warp, kind):
     return function
 
 
+def _cpu_count():
+    """The CPUs this process may run on (its affinity mask where the OS has one)."""
+    count = getattr(os, "process_cpu_count", None)
+    if count is not None:
+        n = count()
+    elif hasattr(os, "sched_getaffinity"):
+        n = len(os.sched_getaffinity(0))
+    else:
+        n = os.cpu_count()
+    return max(1, n or 1)
+
+
+#: Private knobs of ``threads=``: ``min_chunk``, the fewest points one chunk gets (a split
+#: into smaller chunks costs more than it saves); ``auto_min``, the number of points from
+#: which ``threads=None`` uses every core.  Tests lower them (``_chunking``) so that splits
+#: of a few points are exercised; the values are measured (README, "Python").
+_TUNING = types.SimpleNamespace(min_chunk=16384, auto_min=131072)
+
+
+@contextlib.contextmanager
+def _chunking(min_chunk=None, auto_min=None):
+    """Temporarily change the chunking knobs (tests and benchmarks)."""
+    old = (_TUNING.min_chunk, _TUNING.auto_min)
+    if min_chunk is not None:
+        _TUNING.min_chunk = min_chunk
+    if auto_min is not None:
+        _TUNING.auto_min = auto_min
+    try:
+        yield _TUNING
+    finally:
+        _TUNING.min_chunk, _TUNING.auto_min = old
+
+
+_POOL = None
+_POOL_LOCK = threading.Lock()
+
+
+def _pool():
+    """The module's thread pool, created at first use with one worker per CPU."""
+    global _POOL
+    pool = _POOL
+    if pool is None:
+        with _POOL_LOCK:
+            if _POOL is None:
+                _POOL = concurrent.futures.ThreadPoolExecutor(max_workers=_cpu_count(),
+                                                              thread_name_prefix="mcwarp")
+            pool = _POOL
+    return pool
+
+
+def _forget_pool():
+    # a forked child has none of its parent's threads: it makes a pool of its own
+    global _POOL, _POOL_LOCK
+    _POOL, _POOL_LOCK = None, threading.Lock()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_pool)
+
+
+def _threads_arg(threads, fname):
+    """``threads=`` as a count of chunks wanted: 0 = every core, -1 = by size (None)."""
+    if threads is None:
+        return -1
+    if isinstance(threads, str):
+        if threads == "auto":
+            return 0
+    elif not isinstance(threads, (bool, np.bool_)):
+        try:
+            k = operator.index(threads)
+        except TypeError:
+            pass
+        else:
+            if k >= 0:
+                return k
+    raise ValueError(f"{fname}: threads must be None, 'auto' or an integer >= 0 (0: every core), "
+                     f"got {threads!r}")
+
+
+def _chunk_count(wanted, n):
+    """How many contiguous chunks a batch of n points is run in."""
+    if wanted == 1 or n < 2:
+        return 1
+    if wanted < 0:  # None: every core for large batches, one thread below auto_min
+        if n < _TUNING.auto_min:
+            return 1
+        wanted = 0
+    if wanted == 0:
+        wanted = _cpu_count()
+    return max(1, min(wanted, n // max(1, _TUNING.min_chunk)))
+
+
+def _join(futures):
+    """Wait for every chunk, whatever happens (a chunk writes into arrays this call owns)."""
+    for f in futures:
+        while not f.done():
+            try:
+                concurrent.futures.wait([f])
+            except BaseException:  # e.g. a second KeyboardInterrupt: keep waiting
+                pass
+
+
+def _run_chunks(kernel, chunks, n, a, cargs, res, dim_a, dim_b, ctype):
+    """Run ``kernel`` over ``chunks`` contiguous slices of the n points; the calling
+    thread runs the first and the pool the others.  The status is the first chunk's that
+    is not MCW_OK (parameters are checked by every chunk alike), as one call would give."""
+    pa = ffi.from_buffer(ctype, a)
+    po = ffi.from_buffer(ctype, res, require_writable=True)
+    bounds = [n * i // chunks for i in range(chunks + 1)]
+    pool = _pool()
+    futures = []
+    try:
+        for i in range(1, chunks):
+            lo, hi = bounds[i], bounds[i + 1]
+            futures.append(pool.submit(kernel, hi - lo, pa + lo * dim_a, *cargs, po + lo * dim_b))
+        status = kernel(bounds[1], pa, *cargs, po)
+        for f in futures:
+            s = f.result()
+            if status == lib.MCW_OK:
+                status = s
+    finally:
+        _join(futures)
+    return status
+
+
+def _frozen(value):
+    """True for values that cannot change after the call (floats, ints, tuples of them):
+    their C conversion can be remembered by identity."""
+    t = type(value)
+    if t is float or t is int:
+        return True
+    return t is tuple and all(_frozen(v) for v in value)
+
+
+def _remember(cache, value, cvalue, keep):
+    if len(cache) >= 64:
+        cache.clear()
+    cache[id(value)] = (value, cvalue, keep)  # holding value keeps its id unique
+
+
+_ARRAY_CTYPES = {dt: ctype + "[]" for dt, (_, ctype) in _TAGS.items()}
+
+
 def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
     """A generated numpy function over the batch kernels ``mcw_<pyname>_<f32|f64>_n``:
-    points of shape (..., dim_a) in, (..., dim_b) out (dim 1: no trailing axis)."""
+    points of shape (..., dim_a) in, (..., dim_b) out (dim 1: no trailing axis).
+
+    The function has two paths.  The fast one is generated code for the common call: a
+    C-contiguous float32/float64 ndarray of native byte order (decided by dtype identity),
+    no ``out``/``dtype``/``threads``, scalar parameters given as Python or numpy floats or
+    ints, vector parameters as ndarrays of the input's dtype and exact shape, or as a
+    float/tuple already converted once (remembered by identity: such values are immutable).
+    It does no numpy pass over the data (C checks the points and the parameters) and
+    allocates only the result.  Everything else, and every error message, is the slow
+    path's (``implementation``); a non-OK status of the fast path is reported with the same
+    messages."""
     if bad is None:
         bad = _bad_x(argname)
     kernels = {dt: getattr(lib, f"mcw_{pyname}_{tag}_n") for dt, (tag, _) in _TAGS.items()}
-    ctypes = {dt: ctype for dt, (_, ctype) in _TAGS.items()}
+    caches = {dt: tuple({} for _ in params) for dt in _TAGS}
 
-    def implementation(x, args, out, dtype):
+    def fail(status, x, args):
+        raise_status(status, pyname, params, args, lambda: bad(x))
+
+    def implementation(x, args, out, dtype, threads):
+        wanted = _threads_arg(threads, pyname)
         a = as_real_array(x, argname, pyname, dtype)
         if dim_a == 1:  # 1-D points: every element is one point, like a ufunc
             lead = a.shape
@@ -247,23 +409,33 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
             lead = a.shape[:-1]
         shape = lead if dim_b == 1 else lead + (dim_b,)
         res = check_out(out, shape, a.dtype, pyname)
-        ctype = ctypes[a.dtype]
+        ctype = _TAGS[a.dtype][1]
+        cache = caches[a.dtype]
         cargs, keep = [], []
-        for p, v in zip(params, args):
+        for i, (p, v) in enumerate(zip(params, args)):
             c, k = _param_value(p, v, pyname, a.dtype, ctype)
+            if k is not None and _frozen(v):
+                _remember(cache[i], v, c, k)
             cargs.append(c)
             keep.append(k)
         n = a.size // dim_a
-        status = kernels[a.dtype](
-            n,
-            ffi.cast(ctype + " *", ffi.from_buffer(a)),
-            *cargs,
-            ffi.cast(ctype + " *", ffi.from_buffer(res, require_writable=True)),
-        )
+        chunks = _chunk_count(wanted, n)
+        actype = _ARRAY_CTYPES[a.dtype]
+        if chunks == 1:
+            status = kernels[a.dtype](n, ffi.from_buffer(actype, a), *cargs,
+                                      ffi.from_buffer(actype, res, require_writable=True))
+        else:
+            status = _run_chunks(kernels[a.dtype], chunks, n, a, cargs, res, dim_a, dim_b, actype)
         raise_status(status, pyname, params, args, lambda: bad(a))
         return res
 
-    namespace = {"_implementation": implementation}
+    f32, f64 = np.dtype(np.float32), np.dtype(np.float64)
+    namespace = {"_slow": implementation, "_fail": fail, "_ndarray": np.ndarray,
+                 "_empty": np.empty, "_fb": ffi.from_buffer, "_id": id, "_npf64": np.float64,
+                 "_F32": f32, "_F64": f64, "_K32": kernels[f32], "_K64": kernels[f64],
+                 "_C32": caches[f32], "_C64": caches[f64], "_TUNING": _TUNING,
+                 "_T32": ffi.typeof("float[]"), "_T64": ffi.typeof("double[]")}
+    assert lib.MCW_OK == 0
     plist = []
     for i, p in enumerate(params):
         if p.default is _NO_DEFAULT:
@@ -272,14 +444,83 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
             namespace[f"_default_{i}"] = p.default
             plist.append(f"{p.name}=_default_{i}")
     names = "".join(f"{p.name}, " for p in params)
-    source = (f"def {pyname}({argname}, {''.join(q + ', ' for q in plist)}*, out=None, dtype=None):\n"
-              f"    return _implementation({argname}, ({names}), out, dtype)\n")
+    x = argname
+    conds = ["_k is not None"]
+    if dim_a > 1:
+        conds.append(f"_s and _s[-1] == {dim_a}")
+    else:  # a 0-d input: the slow path's as_real_array makes it shape (1,), as it always did
+        conds.append("_s")
+    for p in params:
+        if p.size == 1:
+            conds.append(f"(type({p.name}) is float or type({p.name}) is int "
+                         f"or type({p.name}) is _npf64)")
+    if dim_a == 1:
+        n_expr, out_shape = f"{x}.size", "_s" if dim_b == 1 else f"_s + ({dim_b},)"
+    else:
+        n_expr = f"{x}.size // {dim_a}"
+        out_shape = "_s[:-1]" if dim_b == 1 else "_s" if dim_b == dim_a else f"_s[:-1] + ({dim_b},)"
+    lines = [
+        f"def {pyname}({x}, {''.join(q + ', ' for q in plist)}*, out=None, dtype=None, threads=None):",
+        f"    if type({x}) is _ndarray and out is None and dtype is None and threads is None:",
+        f"        _dt = {x}.dtype",
+        "        if _dt is _F64:",
+        "            _k = _K64; _ct = _T64; _cs = _C64",
+        "        elif _dt is _F32:",
+        "            _k = _K32; _ct = _T32; _cs = _C32",
+        "        else:",
+        "            _k = None",
+        f"        _s = {x}.shape",
+        f"        if {' and '.join(conds)}:",
+        f"            _n = {n_expr}",
+        "            if _n < _TUNING.auto_min:",
+        "                try:",
+    ]
+    cargs = []
+    for i, p in enumerate(params):
+        if p.size == 1:
+            cargs.append(p.name)
+            continue
+        cargs.append(f"_v{i}")
+        lines += [
+            f"                    _e = _cs[{i}].get(_id({p.name}))",
+            f"                    if _e is not None and _e[0] is {p.name}:",
+            f"                        _v{i} = _e[1]",
+            f"                    elif type({p.name}) is _ndarray and {p.name}.dtype is _dt "
+            f"and {p.name}.shape == {p.shape!r}:",
+            f"                        _v{i} = _fb(_ct, {p.name})",
+            "                    else:",
+            "                        _k = None",
+        ]
+    lines += [
+        f"                    _a = _fb(_ct, {x})",
+        f"                    _r = _empty({out_shape}, _dt)",
+        "                    _o = _fb(_ct, _r)",
+        "                except ValueError:  # not C-contiguous",
+        "                    _k = None",
+        "                if _k is not None:",
+        f"                    _st = _k(_n, _a, {''.join(c + ', ' for c in cargs)}_o)",
+        "                    if _st == 0:",
+        "                        return _r",
+        f"                    _fail(_st, {x}, ({names}))",
+        f"    return _slow({x}, ({names}), out, dtype, threads)",
+    ]
+    source = "\n".join(lines) + "\n"
     exec(compile(source, f"<mcwarp generated {pyname}>", "exec"), namespace)
     function = namespace[pyname]
     function.__qualname__ = pyname
     function.__module__ = "mcwarp"
+    function._source = source
     function.c_names = tuple(f"mcw_{pyname}_{tag}{suf}" for tag in ("f32", "f64") for suf in ("", "_n"))
     return function
+
+
+_THREADS_DOC = (
+    "threads : None, 'auto' or int, optional",
+    "    Split the points into this many contiguous chunks, run at once on a pool of one",
+    "    thread per core (0 or 'auto': one chunk per core; None: one thread below",
+    f"    {_TUNING.auto_min:,} points, every core from there).  The C kernels release the GIL;",
+    "    the result is the same bits for any number of threads.",
+)
 
 
 def _point_name(warp):
@@ -345,6 +586,7 @@ def _docstring(warp, kind, pyname, argname, dim_a, dim_b):
         "    Output array of the right shape and dtype, C-contiguous; returned.",
         "dtype : {float32, float64}, optional",
         "    Compute in this precision instead of the input's.",
+        *_THREADS_DOC,
         "",
         "Returns",
         "-------",
@@ -427,6 +669,7 @@ def _function_docstring(f):
               "    Output array of shape (...) and the input's dtype, C-contiguous; returned.",
               "dtype : {float32, float64}, optional",
               "    Compute in this precision instead of the input's.",
+              *_THREADS_DOC,
               "", "Returns", "-------", "ndarray, shape (...), the dtype of the input",
               "", "Raises", "------",
               "ValueError if a point is not finite or a parameter is out of range.",

@@ -57,7 +57,8 @@ def _stub_function(fn, params, point):
     for p in params:
         kind = "float" if p.size == 1 else ("float | npt.ArrayLike" if p.scalar_ok else "npt.ArrayLike")
         args.append(f"{p.name}: {kind}" + ("" if p.default is _NO_DEFAULT else " = ..."))
-    args += ["*", "out: np.ndarray | None = ...", "dtype: npt.DTypeLike = ..."]
+    args += ["*", "out: np.ndarray | None = ...", "dtype: npt.DTypeLike = ...",
+             "threads: int | str | None = ..."]
     return f"def {fn.__name__}({', '.join(args)}) -> np.ndarray: ..."
 
 
