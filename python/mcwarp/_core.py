@@ -446,19 +446,20 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
     names = "".join(f"{p.name}, " for p in params)
     x = argname
     conds = ["_k is not None"]
-    if dim_a > 1:
-        conds.append(f"_s and _s[-1] == {dim_a}")
-    else:  # a 0-d input: the slow path's as_real_array makes it shape (1,), as it always did
-        conds.append("_s")
     for p in params:
         if p.size == 1:
             conds.append(f"(type({p.name}) is float or type({p.name}) is int "
                          f"or type({p.name}) is _npf64)")
+    # the points: the usual rank (a list of points) first, then any leading shape; a 0-d
+    # input goes to the slow path (its as_real_array makes it shape (1,), as it always did)
     if dim_a == 1:
-        n_expr, out_shape = f"{x}.size", "_s" if dim_b == 1 else f"_s + ({dim_b},)"
+        usual = ("len(_s) == 1", "_s[0]", "_s" if dim_b == 1 else f"(_n, {dim_b})")
+        other = ("_s", f"{x}.size", "_s" if dim_b == 1 else f"_s + ({dim_b},)")
     else:
-        n_expr = f"{x}.size // {dim_a}"
-        out_shape = "_s[:-1]" if dim_b == 1 else "_s" if dim_b == dim_a else f"_s[:-1] + ({dim_b},)"
+        usual = (f"len(_s) == 2 and _s[1] == {dim_a}", "_s[0]",
+                 "(_n,)" if dim_b == 1 else "_s" if dim_b == dim_a else f"(_n, {dim_b})")
+        other = (f"_s and _s[-1] == {dim_a}", f"{x}.size // {dim_a}",
+                 "_s[:-1]" if dim_b == 1 else "_s" if dim_b == dim_a else f"_s[:-1] + ({dim_b},)")
     lines = [
         f"def {pyname}({x}, {''.join(q + ', ' for q in plist)}*, out=None, dtype=None, threads=None):",
         f"    if type({x}) is _ndarray and out is None and dtype is None and threads is None:",
@@ -470,10 +471,14 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
         "        else:",
         "            _k = None",
         f"        _s = {x}.shape",
-        f"        if {' and '.join(conds)}:",
-        f"            _n = {n_expr}",
-        "            if _n < _TUNING.auto_min:",
-        "                try:",
+        f"        if {usual[0]}:",
+        f"            _n = {usual[1]}; _os = {usual[2]}",
+        f"        elif {other[0]}:",
+        f"            _n = {other[1]}; _os = {other[2]}",
+        "        else:",
+        "            _k = None",
+        f"        if {' and '.join(conds)} and _n < _TUNING.auto_min:",
+        "            try:",
     ]
     cargs = []
     for i, p in enumerate(params):
@@ -482,26 +487,32 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
             continue
         cargs.append(f"_v{i}")
         lines += [
-            f"                    _e = _cs[{i}].get(_id({p.name}))",
-            f"                    if _e is not None and _e[0] is {p.name}:",
-            f"                        _v{i} = _e[1]",
-            f"                    elif type({p.name}) is _ndarray and {p.name}.dtype is _dt "
-            f"and {p.name}.shape == {p.shape!r}:",
+            f"                if type({p.name}) is _ndarray:",
+            f"                    if {p.name}.dtype is _dt and {p.name}.shape == {p.shape!r}:",
             f"                        _v{i} = _fb(_ct, {p.name})",
             "                    else:",
             "                        _k = None",
+            "                else:",
+            f"                    _e = _cs[{i}].get(_id({p.name}))",
+            f"                    if _e is not None and _e[0] is {p.name}:",
+            f"                        _v{i} = _e[1]",
+            "                    else:",
+            "                        _k = None",
         ]
+    pad = "    " if len(cargs) > sum(p.size == 1 for p in params) else ""
+    if pad:  # a vector parameter may have sent the call to the slow path
+        lines.append("                if _k is not None:")
     lines += [
-        f"                    _a = _fb(_ct, {x})",
-        f"                    _r = _empty({out_shape}, _dt)",
-        "                    _o = _fb(_ct, _r)",
-        "                except ValueError:  # not C-contiguous",
-        "                    _k = None",
-        "                if _k is not None:",
-        f"                    _st = _k(_n, _a, {''.join(c + ', ' for c in cargs)}_o)",
-        "                    if _st == 0:",
-        "                        return _r",
-        f"                    _fail(_st, {x}, ({names}))",
+        f"                {pad}_a = _fb(_ct, {x})",
+        f"                {pad}_r = _empty(_os, _dt)",
+        f"                {pad}_o = _fb(_ct, _r)",
+        "            except ValueError:  # not C-contiguous",
+        "                _k = None",
+        "            if _k is not None:",
+        f"                _st = _k(_n, _a, {''.join(c + ', ' for c in cargs)}_o)",
+        "                if _st == 0:",
+        "                    return _r",
+        f"                _fail(_st, {x}, ({names}))",
         f"    return _slow({x}, ({names}), out, dtype, threads)",
     ]
     source = "\n".join(lines) + "\n"
