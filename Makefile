@@ -47,14 +47,21 @@ test-c: $(BUILD)/test_core test-headers test-select $(NONWARP_TESTS:%=$(BUILD)/t
 	./$(BUILD)/test_core
 	for t in $(NONWARP_TESTS); do ./$(BUILD)/test_$$t || exit 1; done
 
-$(BUILD)/test_core: tests/c/test_core.c tests/c/check.h $(SOURCES) $(HEADERS)
-	@mkdir -p $(BUILD)
-	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc tests/c/test_core.c $(SOURCES) -lm -o $@
+# Every module compiled once (all modules, no selection) and shared by the C tests.
+ALL_OBJ := $(SOURCES:csrc/%.c=$(BUILD)/all/%.o)
+$(BUILD)/all/%.o: csrc/%.c $(HEADERS)
+	@mkdir -p $(BUILD)/all
+	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc -c $< -o $@
+$(BUILD)/all/libmcwarp.a: $(ALL_OBJ)
+	@rm -f $@
+	ar rcs $@ $(ALL_OBJ)
+
+$(BUILD)/test_core: tests/c/test_core.c tests/c/check.h $(BUILD)/all/libmcwarp.a $(HEADERS)
+	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc tests/c/test_core.c $(BUILD)/all/libmcwarp.a -lm -o $@
 
 # The C tests of NONWARP_TESTS, one program each.
-$(NONWARP_TESTS:%=$(BUILD)/test_%): $(BUILD)/test_%: tests/c/test_%.c tests/c/check.h $(SOURCES) $(HEADERS)
-	@mkdir -p $(BUILD)
-	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc $< $(SOURCES) -lm -o $@
+$(NONWARP_TESTS:%=$(BUILD)/test_%): $(BUILD)/test_%: tests/c/test_%.c tests/c/check.h $(BUILD)/all/libmcwarp.a $(HEADERS)
+	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc $< $(BUILD)/all/libmcwarp.a -lm -o $@
 
 # Each public header compiles alone, in a translation unit of its own.
 test-headers:

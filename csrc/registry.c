@@ -7,6 +7,9 @@
 #include "mcwarp/batch.h"
 #include "mcwarp/pcg32.h"
 
+#include <stdlib.h>
+#include <string.h>
+
 #ifndef MCW_SELECT_MODULES
 #define MCW_HAVE_DISK 1
 #define MCW_HAVE_SPHERE 1
@@ -104,4 +107,66 @@ const mcw_param_info *mcw_param_get(size_t i) {
 
 void mcw_pcg32_init(mcw_pcg32 *rng, uint64_t seed, uint64_t stream) {
     if (rng) mcw_pcg32_seed(rng, seed, stream);
+}
+
+/* ---- Instruction-set dispatch (see enum mcw_isa in mcwarp/impl/protos.h). ----
+ * The level is a process-wide setting read by every batch call; it changes which
+ * compiled copy of a block function runs, never a result. */
+static const char *const mcw__isa_names[MCW_ISA_COUNT] = {"portable", "avx2", "avx512"};
+
+int mcw_isa_supported(int level) {
+    if (level == MCW_ISA_PORTABLE) return 1;
+#if MCW__DISPATCH
+    __builtin_cpu_init();
+    if (level == MCW_ISA_AVX2) return __builtin_cpu_supports("avx2") != 0;
+    if (level == MCW_ISA_AVX512)
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+               __builtin_cpu_supports("avx512dq") && __builtin_cpu_supports("avx512bw");
+#endif
+    return 0;
+}
+
+const char *mcw_isa_name(int level) {
+    return level >= 0 && level < MCW_ISA_COUNT ? mcw__isa_names[level] : NULL;
+}
+
+#if defined(__GNUC__) || defined(__clang__)
+#define MCW__LOAD_LEVEL(p) __atomic_load_n(p, __ATOMIC_RELAXED)
+#define MCW__STORE_LEVEL(p, v) __atomic_store_n(p, v, __ATOMIC_RELAXED)
+#else
+#define MCW__LOAD_LEVEL(p) (*(p))
+#define MCW__STORE_LEVEL(p, v) (*(p) = (v))
+#endif
+static int mcw__isa_current = -1; /* -1: not chosen yet */
+
+/* The best supported level, or MCWARP_ISA's if it names a supported one. */
+static int mcw__isa_choose(void) {
+    const char *want = getenv("MCWARP_ISA");
+    int level;
+    if (want) {
+        if (strcmp(want, "sse2") == 0) return MCW_ISA_PORTABLE;
+        for (level = 0; level < MCW_ISA_COUNT; ++level)
+            if (strcmp(want, mcw__isa_names[level]) == 0 && mcw_isa_supported(level)) return level;
+    }
+    for (level = MCW_ISA_COUNT - 1; level > 0; --level)
+        if (mcw_isa_supported(level)) return level;
+    return MCW_ISA_PORTABLE;
+}
+
+int mcw__isa_level(void) {
+    int level = MCW__LOAD_LEVEL(&mcw__isa_current);
+    if (level < 0) {
+        level = mcw__isa_choose(); /* racing first calls all choose the same level */
+        MCW__STORE_LEVEL(&mcw__isa_current, level);
+    }
+    return level;
+}
+
+int mcw_isa_get(void) { return mcw__isa_level(); }
+
+int mcw_isa_set(int level) {
+    if (!(level >= 0 && level < MCW_ISA_COUNT) || !mcw_isa_supported(level))
+        return MCW_ERR_UNSUPPORTED;
+    MCW__STORE_LEVEL(&mcw__isa_current, level);
+    return MCW_OK;
 }

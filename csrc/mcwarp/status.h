@@ -18,6 +18,7 @@ enum mcw_status {
     MCW_ERR_RANGE = -6,    /* tables: the interval [a, b] was empty, reversed or not finite */
     MCW_ERR_TABLE = -7,    /* tables: the memory is too small, misaligned, or not a table
                               of this kind and precision (wrong tag or size) */
+    MCW_ERR_UNSUPPORTED = -8, /* mcw_isa_set: the instruction-set level is not available */
     MCW_ERR_PARAM = -16    /* MCW_ERR_PARAM - id: shape parameter number id is out of range */
 };
 

@@ -19,6 +19,7 @@ against run time.
 """
 from ._core import FUNCTIONS, PARAMS, REGISTRY, Function, Param, Warp, exported_functions
 from .frame import frame_to_local, frame_to_world
+from .isa import isa, isa_levels, set_isa
 from .estimator import RunningStats
 from .mis import balance_heuristic, choose_strategy, one_sample_mis_weight, power_heuristic
 from .multijitter import cmj, pmj02
@@ -48,6 +49,6 @@ __all__ = sorted(
        "stratified_1d",
        "balance_heuristic", "power_heuristic", "one_sample_mis_weight", "choose_strategy",
        "RunningStats", "cmj", "pmj02",
-       "registry", "functions", "Warp", "Function", "Param", "PARAMS", "__version__",
+       "registry", "functions", "isa", "isa_levels", "set_isa", "Warp", "Function", "Param", "PARAMS", "__version__",
        "AliasTable", "Distribution1D", "Distribution1DLinear", "Distribution2D"]
 )

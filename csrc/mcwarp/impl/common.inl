@@ -40,23 +40,25 @@ static inline MCW_T MCW_FN(mcw__azimuth_to_unit)(MCW_T phi) {
     return MCW_FN(mcw__clamp_open)(u < 0 ? u + 1 : u);
 }
 
-/** sin(2 pi u) and cos(2 pi u) of an angle u given in turns, |u| <= 2^20, without libm.
- *  The reduction is exact: q = round(4 u) and r = u - q/4 in [-1/8, 1/8] are computed
- *  without rounding (q/4 lies on a coarser grid than u), so the argument keeps every bit
- *  of u (2 pi u would round first).  sin(2 pi r) and cos(2 pi r) are Taylor polynomials
- *  in r to r^17 and r^18 (truncation below 1e-19 relative), evaluated by Horner in the
- *  working precision; the quadrant is a branch-free swap and sign.  Error bound, tested
- *  against libm in double (tests/c/test_core.c): 1.5 ulps of 1 in float32 and float64.
- *  Unlike sinf/cosf it vectorises.  NaN propagates. */
-static inline void MCW_FN(mcw_sincos_turns)(MCW_T u, MCW_T *sin_out, MCW_T *cos_out) {
-    MCW_T finite_u = u == u ? u : MCW_R(0.0); /* NaN -> int would be undefined */
-    int32_t q = (int32_t)(4 * finite_u + (u >= 0 ? MCW_R(0.5) : MCW_R(-0.5)));
-    MCW_T a, b;
-    MCW_T r = u - (MCW_T)q * MCW_R(0.25);
+/* sin(2 pi r) and cos(2 pi r) for |r| <= 1/8 turn: the polynomials of mcw_sincos_turns
+ * (their only copy), for callers whose angle is already reduced. */
+static inline void MCW_FN(mcw__sincos_small)(MCW_T r, MCW_T *sin_out, MCW_T *cos_out) {
     MCW_T r2 = r * r;
+#if MCW_PREC == 32
+    /* float32: near-minimax polynomials (relative error 3e-9 and 6e-11 before rounding;
+     * python/mcwarp/_gen_sincos.py fits them), a quarter the length of the float64 ones */
+    MCW_T sp = -75.3939208984375f;
+    MCW_T cp = 59.202991485595703f;
+    sp = sp * r2 + 81.592361450195312f;
+    sp = sp * r2 + -41.341663360595703f;
+    sp = sp * r2 + 6.2831854820251465f;
+    cp = cp * r2 + -85.442306518554688f;
+    cp = cp * r2 + 64.939308166503906f;
+    cp = cp * r2 + -19.739208221435547f;
+    cp = cp * r2 + 1.0f;
+#else
     MCW_T sp = MCW_R(0.104229162208139841173);
     MCW_T cp = MCW_R(-0.0363828411425456707718);
-    MCW_T sn, cs;
     sp = sp * r2 + MCW_R(-0.718122301778500512232);
     sp = sp * r2 + MCW_R(3.81995258484828212773);
     sp = sp * r2 + MCW_R(-15.0946425768229903918);
@@ -74,8 +76,28 @@ static inline void MCW_FN(mcw_sincos_turns)(MCW_T u, MCW_T *sin_out, MCW_T *cos_
     cp = cp * r2 + MCW_R(64.939394022668291491);
     cp = cp * r2 + MCW_R(-19.7392088021787172377);
     cp = cp * r2 + MCW_R(1.0);
-    sn = sp * r;
-    cs = cp;
+#endif
+    *sin_out = sp * r;
+    *cos_out = cp;
+}
+
+/** sin(2 pi u) and cos(2 pi u) of an angle u given in turns, |u| <= 2^20, without libm.
+ *  The reduction is exact: q = round(4 u) and r = u - q/4 in [-1/8, 1/8] are computed
+ *  without rounding (q/4 lies on a coarser grid than u), so the argument keeps every bit
+ *  of u (2 pi u would round first).  sin(2 pi r) and cos(2 pi r) are polynomials in r,
+ *  evaluated by Horner in the working precision: in float64 Taylor to r^17 and r^18
+ *  (truncation below 1e-19 relative), in float32 near-minimax fits to r^7 and r^8
+ *  (relative error 3e-9 and 6e-11, python/mcwarp/_gen_sincos.py); the quadrant is a
+ *  branch-free swap and sign.  Error bound, tested
+ *  against libm in double (tests/c/test_core.c): 1.5 ulps of 1 in float32 and float64.
+ *  Unlike sinf/cosf it vectorises.  NaN propagates. */
+static inline void MCW_FN(mcw_sincos_turns)(MCW_T u, MCW_T *sin_out, MCW_T *cos_out) {
+    MCW_T finite_u = u == u ? u : MCW_R(0.0); /* NaN -> int would be undefined */
+    int32_t q = (int32_t)(4 * finite_u + (u >= 0 ? MCW_R(0.5) : MCW_R(-0.5)));
+    MCW_T a, b;
+    MCW_T r = u - (MCW_T)q * MCW_R(0.25);
+    MCW_T sn, cs;
+    MCW_FN(mcw__sincos_small)(r, &sn, &cs);
     /* angle = 2 pi r + q pi/2, quadrant q & 3 (two's complement keeps it right for q < 0):
      * odd quadrants swap sin and cos; sin is negative in quadrants 2, 3, cos in 1, 2 */
     a = (q & 1) ? cs : sn;

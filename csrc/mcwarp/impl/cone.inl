@@ -13,8 +13,11 @@
 /** 1 - cos(half_angle) = 2 sin^2(half_angle / 2), accurate for tiny angles; NaN for a
  *  half-angle outside (0, pi]. */
 static inline MCW_T MCW_FN(mcw_cone_one_minus_cos)(MCW_T half_angle) {
-    MCW_T s = MCW_SIN(MCW_R(0.5) * half_angle);
-    return half_angle > 0 && half_angle <= MCW_PI ? 2 * s * s : MCW_NAN;
+    /* the range check selects the argument (sin(NaN) = NaN), not the result: batch loops
+     * then hoist the whole computation, which is invariant */
+    MCW_T a = half_angle > 0 && half_angle <= MCW_PI ? half_angle : MCW_NAN;
+    MCW_T s = MCW_SIN(MCW_R(0.5) * a);
+    return 2 * s * s;
 }
 
 /* Validate a half-angle for the batch kernels: in (0, pi]. */

@@ -31,24 +31,22 @@ static inline MCW_VEC2 MCW_FN(mcw_uniform_disk_to_square)(MCW_VEC2 p) {
 static inline MCW_VEC2 MCW_FN(mcw__concentric)(MCW_VEC2 u, MCW_T *one_minus_r2) {
     MCW_T ux = MCW_FN(mcw__clamp01)(u.x), uy = MCW_FN(mcw__clamp01)(u.y);
     MCW_T a = 2 * ux - 1, b = 2 * uy - 1;
-    MCW_T r, turns, v, sn, cs;
-    if (a == 0 && b == 0) { /* the centre: both ratios below would be 0/0 */
-        *one_minus_r2 = 1;
-        return MCW_FN(mcw_make_vec2)(0, 0);
-    }
-    /* the angle in turns: (pi/4)(b/a) radians is (b/a)/8 of a turn */
-    if (MCW_FABS(a) > MCW_FABS(b)) {
-        r = a;
-        turns = MCW_R(0.125) * (b / a);
-        v = ux;
-    } else {
-        r = b;
-        turns = MCW_R(0.25) - MCW_R(0.125) * (a / b);
-        v = uy;
-    }
+    /* Branch-free (selects only, so batch loops vectorise).  The dominant coordinate r
+     * (|r| >= the other, num) sets the radius; the angle is (pi/4)(num/r) from the x
+     * axis when x dominates and pi/2 - (pi/4)(num/r) when y does, so with
+     * (s, c) = sin, cos of (pi/4)(num/r) = 2 pi (num/r)/8 the point is r (c, s) or
+     * r (s, c): the angle is already reduced, no quadrant logic.  At the centre
+     * a = b = 0 the ratio 0/0 becomes 0/1 = 0 (num = 0 whenever r = 0); adding +0
+     * turns the product's -0 into +0, and 1 - r^2 = 1 comes from v = 1/2. */
+    int x_major = MCW_FABS(a) > MCW_FABS(b);
+    MCW_T r = x_major ? a : b;
+    MCW_T num = x_major ? b : a;
+    MCW_T ratio = num / (r != 0 ? r : MCW_R(1.0));
+    MCW_T v = x_major ? ux : uy;
+    MCW_T sn, cs;
     *one_minus_r2 = 4 * v * (1 - v);
-    MCW_FN(mcw_sincos_turns)(turns, &sn, &cs);
-    return MCW_FN(mcw_make_vec2)(r * cs, r * sn);
+    MCW_FN(mcw__sincos_small)(MCW_R(0.125) * ratio, &sn, &cs);
+    return MCW_FN(mcw_make_vec2)(r * (x_major ? cs : sn) + 0, r * (x_major ? sn : cs) + 0);
 }
 
 /** Uniform point on the unit disk (per unit area) by the concentric map, which keeps

@@ -15,6 +15,24 @@
 #include "mcwarp/impl/estimator_protos.h"
 #include "mcwarp/impl/multijitter_protos.h"
 
+/** Instruction-set levels of the batch kernels.  Every level computes the same bits; a
+ *  level is only faster.  The level in use is chosen once per process, at the first
+ *  batch call: the environment variable MCWARP_ISA (portable, sse2 (= portable), avx2 or
+ *  avx512) if set and supported by this CPU, else the best level the CPU supports.
+ *  mcw_isa_set changes it for later calls (set it before starting threads: a call in
+ *  flight keeps the level it read). */
+enum mcw_isa { MCW_ISA_PORTABLE = 0, MCW_ISA_AVX2 = 1, MCW_ISA_AVX512 = 2, MCW_ISA_COUNT = 3 };
+/** Nonzero if `level` is compiled into this build and this CPU runs it. */
+int mcw_isa_supported(int level);
+/** The level the batch kernels use now. */
+int mcw_isa_get(void);
+/** Use `level` from now on: MCW_OK, or MCW_ERR_UNSUPPORTED (the level unchanged). */
+int mcw_isa_set(int level);
+/** "portable", "avx2", "avx512", or NULL for a level that does not exist. */
+const char *mcw_isa_name(int level);
+/* The level in use (mcw_isa_get without the public name; the kernels call it). */
+int mcw__isa_level(void);
+
 /** The table sizes, visible to bindings. */
 enum mcw_limits { MCW_SOBOL_DIMENSIONS = MCW_SOBOL_MAX_DIMS, MCW_HALTON_DIMENSIONS = MCW_HALTON_MAX_DIMS };
 
