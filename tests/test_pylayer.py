@@ -213,7 +213,7 @@ def test_fast_path_sees_a_parameter_array_changed_in_place():
 @pytest.mark.parametrize("entry", ENTRIES, ids=IDS)
 def test_threads_give_the_same_bits_as_one_thread(entry):
     name, fn, dim, params, kind, case = entry
-    with _core._chunking(min_chunk=1, auto_min=4):
+    with _core._chunking(min_chunk=1, auto_min=4, auto_seconds=0.0):
         for dtype in DTYPES:
             for lead in [(1000,), (37,), (2,), (1,), (0,), (3, 5)]:  # chunks across blocks of 256
                 x = _points(entry, lead, dtype, seed=3)
@@ -226,46 +226,66 @@ def test_threads_give_the_same_bits_as_one_thread(entry):
                 np.testing.assert_array_equal(out, ref)
 
 
-def test_threads_split_the_batch_into_contiguous_chunks(monkeypatch):
+def test_threads_split_the_batch_into_contiguous_pieces(monkeypatch):
     seen = []
-    real = _core._run_chunks
+    real = _core._run_pieces
 
-    def spy(kernel, chunks, n, *rest):
-        seen.append((chunks, n))
-        return real(kernel, chunks, n, *rest)
+    def spy(kernel, threads, n, *rest):
+        seen.append((threads, n))
+        return real(kernel, threads, n, *rest)
 
-    monkeypatch.setattr(_core, "_run_chunks", spy)
+    monkeypatch.setattr(_core, "_run_pieces", spy)
     u = np.random.default_rng(4).random((40, 2))
-    with _core._chunking(min_chunk=1, auto_min=8):
-        mcwarp.square_to_cosine_hemisphere(u, threads=3)
-        mcwarp.square_to_cosine_hemisphere(u[:7])  # None, below auto_min: one thread
-        mcwarp.square_to_cosine_hemisphere(u)  # None, from auto_min: every core
-        mcwarp.square_to_cosine_hemisphere(u, threads=1)
     cores = _core._cpu_count()
-    assert seen[0] == (3, 40)
-    assert seen[1:] == ([(cores, 40)] if cores > 1 else [])
-    with _core._chunking(min_chunk=16):  # no chunk below min_chunk points
-        seen.clear()
+    with _core._chunking(min_chunk=1, auto_min=8, auto_seconds=0.0):
+        mcwarp.square_to_cosine_hemisphere(u, threads=3)
+        assert seen == [(3, 40)]
+        mcwarp.square_to_cosine_hemisphere(u[:7])  # None, below auto_min: one thread
+        mcwarp.square_to_cosine_hemisphere(u, threads=1)
+        assert seen == [(3, 40)]
+        # None from auto_min: the first point times the kernel, the rest goes to every core
+        mcwarp.square_to_cosine_hemisphere(u)
+        mcwarp.square_to_cosine_hemisphere(u, out=np.empty((40, 3)))  # the slow path too
+        assert seen[1:] == ([(cores, 39)] * 2 if cores > 1 else [])
+    with _core._chunking(min_chunk=1, auto_min=8, auto_seconds=1e9):
+        seen.clear()  # the rest would not take auto_seconds: one thread
+        np.testing.assert_array_equal(mcwarp.square_to_cosine_hemisphere(u),
+                                      mcwarp.square_to_cosine_hemisphere(u, threads=1))
+        assert seen == []
+    with _core._chunking(min_chunk=16):  # no piece below min_chunk points
         mcwarp.square_to_cosine_hemisphere(u, threads=8)
         assert seen == [(2, 40)]
 
 
+@pytest.mark.parametrize("n, threads, per", [(40, 3, 4), (7, 5, 4), (1000, 2, 1), (10, 2, 8), (5, 5, 2)])
+def test_pieces_are_contiguous_and_cover_the_batch(n, threads, per):
+    with _core._chunking(min_chunk=1, pieces_per_thread=per):
+        b = _core._pieces(n, threads)
+    assert b[0] == 0 and b[-1] == n and all(lo < hi for lo, hi in zip(b, b[1:]))
+    assert len(b) - 1 == max(threads, min(threads * per, n))
+    with _core._chunking(min_chunk=300):
+        assert _core._pieces(1000, 2) == [0, 333, 666, 1000]
+
+
 def test_thread_errors_are_one_threads():
-    """Chunks' statuses combine into the error one call gives: a bad point in the last
-    chunk, a bad parameter (every chunk reports it), counts over the whole batch."""
+    """Pieces' statuses combine into the error one call gives: bad points in the first
+    and the last piece, a bad parameter (every piece reports it), counts over the batch."""
     u = np.random.default_rng(5).random((50, 2))
     u[-1, 1] = 2.0
     u[3, 0] = -1.0
+    u[0, 1] = 1.5  # in the first point, which threads=None times alone
     with _core._chunking(min_chunk=1):
         msgs = set()
-        for threads in (1, 2, 7, "auto"):
-            with pytest.raises(ValueError) as e:
-                mcwarp.square_to_phong_lobe(u, 10.0, threads=threads)
+        for threads in (1, 2, 7, "auto", None):
+            with _core._chunking(min_chunk=1, auto_min=8, auto_seconds=0.0):
+                with pytest.raises(ValueError) as e:
+                    mcwarp.square_to_phong_lobe(u, 10.0, threads=threads)
             msgs.add(str(e.value))
-        assert msgs == {"square_to_phong_lobe: u must lie in [0, 1] (and not be NaN); 2 of 100 values do not"}
-        for threads in (1, 4):
-            with pytest.raises(ValueError, match=r"exponent must be finite and >= 0.*got -1.0"):
-                mcwarp.square_to_phong_lobe(u[:10], -1.0, threads=threads)
+        assert msgs == {"square_to_phong_lobe: u must lie in [0, 1] (and not be NaN); 3 of 100 values do not"}
+        for threads in (1, 4, None):
+            with _core._chunking(min_chunk=1, auto_min=8, auto_seconds=0.0):
+                with pytest.raises(ValueError, match=r"exponent must be finite and >= 0.*got -1.0"):
+                    mcwarp.square_to_phong_lobe(u[:10], -1.0, threads=threads)
 
 
 @pytest.mark.parametrize("bad", [-1, -5, 1.5, 2.0, "all", "", True, False, np.bool_(True), [2], 2 + 0j])

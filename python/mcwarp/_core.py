@@ -18,6 +18,7 @@ import operator
 import os
 import threading
 import types
+from time import perf_counter as _perf_counter
 
 import numpy as np
 
@@ -246,25 +247,31 @@ def _cpu_count():
     return max(1, n or 1)
 
 
-#: Private knobs of ``threads=``: ``min_chunk``, the fewest points one chunk gets (a split
-#: into smaller chunks costs more than it saves); ``auto_min``, the number of points from
-#: which ``threads=None`` uses every core.  Tests lower them (``_chunking``) so that splits
-#: of a few points are exercised; the values are measured (README, "Python").
-_TUNING = types.SimpleNamespace(min_chunk=16384, auto_min=131072)
+#: Private knobs of ``threads=``: ``min_chunk``, the fewest points one piece gets (a split
+#: into smaller pieces costs more than it saves); ``pieces_per_thread``, how many pieces a
+#: batch is cut into per thread (1: one static piece each); for ``threads=None``:
+#: ``auto_min``, the fewest points for which threads are considered at all, and
+#: ``auto_seconds``, the one-thread time of the rest of the batch (estimated from the first
+#: ``min_chunk`` points) from which it is split over every core.  Tests lower them
+#: (``_chunking``) so that splits of a few points are exercised; the values are measured
+#: (README, "Python": a pool worker takes some 0.05-0.15 ms to start on this VM).
+_TUNING = types.SimpleNamespace(min_chunk=16384, pieces_per_thread=4, auto_min=65536,
+                                auto_seconds=5e-4)
 
 
 @contextlib.contextmanager
-def _chunking(min_chunk=None, auto_min=None):
-    """Temporarily change the chunking knobs (tests and benchmarks)."""
-    old = (_TUNING.min_chunk, _TUNING.auto_min)
-    if min_chunk is not None:
-        _TUNING.min_chunk = min_chunk
-    if auto_min is not None:
-        _TUNING.auto_min = auto_min
+def _chunking(**knobs):
+    """Temporarily change the knobs of ``_TUNING`` (tests and benchmarks):
+    ``with _chunking(min_chunk=1): ...``."""
+    old = vars(_TUNING).copy()
+    unknown = set(knobs) - set(old)
+    if unknown:
+        raise TypeError(f"_chunking: no knob {sorted(unknown)}")
+    vars(_TUNING).update(knobs)
     try:
         yield _TUNING
     finally:
-        _TUNING.min_chunk, _TUNING.auto_min = old
+        vars(_TUNING).update(old)
 
 
 _POOL = None
@@ -295,7 +302,7 @@ if hasattr(os, "register_at_fork"):
 
 
 def _threads_arg(threads, fname):
-    """``threads=`` as a count of chunks wanted: 0 = every core, -1 = by size (None)."""
+    """``threads=`` as a count of threads wanted: 0 = every core, -1 = by size (None)."""
     if threads is None:
         return -1
     if isinstance(threads, str):
@@ -313,22 +320,20 @@ def _threads_arg(threads, fname):
                      f"got {threads!r}")
 
 
-def _chunk_count(wanted, n):
-    """How many contiguous chunks a batch of n points is run in."""
+def _thread_count(wanted, n):
+    """How many threads an explicit ``threads=`` runs n points on (each thread gets at
+    least min_chunk points)."""
     if wanted == 1 or n < 2:
         return 1
-    if wanted < 0:  # None: every core for large batches, one thread below auto_min
-        if n < _TUNING.auto_min:
-            return 1
-        wanted = 0
     if wanted == 0:
         wanted = _cpu_count()
     return max(1, min(wanted, n // max(1, _TUNING.min_chunk)))
 
 
 def _join(futures):
-    """Wait for every chunk, whatever happens (a chunk writes into arrays this call owns)."""
+    """Wait for every pool task, whatever happens (they write into arrays this call owns)."""
     for f in futures:
+        f.cancel()  # not started: it never will be
         while not f.done():
             try:
                 concurrent.futures.wait([f])
@@ -336,27 +341,66 @@ def _join(futures):
                 pass
 
 
-def _run_chunks(kernel, chunks, n, a, cargs, res, dim_a, dim_b, ctype):
-    """Run ``kernel`` over ``chunks`` contiguous slices of the n points; the calling
-    thread runs the first and the pool the others.  The status is the first chunk's that
-    is not MCW_OK (parameters are checked by every chunk alike), as one call would give."""
-    pa = ffi.from_buffer(ctype, a)
-    po = ffi.from_buffer(ctype, res, require_writable=True)
-    bounds = [n * i // chunks for i in range(chunks + 1)]
+def _pieces(n, threads):
+    """Bounds of the contiguous pieces a batch of n points is cut into for ``threads``
+    threads: ``pieces_per_thread`` each, none below ``min_chunk`` points (and at least one
+    per thread)."""
+    count = min(threads * _TUNING.pieces_per_thread, n // max(1, _TUNING.min_chunk))
+    count = max(threads, count)
+    return [n * i // count for i in range(count + 1)]
+
+
+def _run_pieces(kernel, threads, n, pa, cargs, po, dim_a, dim_b):
+    """Run ``kernel`` over n points (``pa`` in, ``po`` out: cdata pointers) on ``threads``
+    threads: the calling one and threads - 1 of the pool.  The points are cut into a few
+    contiguous pieces per thread, which every thread takes in turn until none is left, so
+    a thread that starts late (a pool worker waking up, a core busy with another process)
+    takes fewer of them, and a task that has not started when the pieces are done is
+    cancelled: the call is never much slower than one thread.  The status is the first
+    piece's (in point order) that is not MCW_OK: parameters are checked by every piece
+    alike, so this is the status of one call over all the points."""
+    bounds = _pieces(n, threads)
+    status = [lib.MCW_OK] * (len(bounds) - 1)
+    order = iter(range(len(bounds) - 1))  # next() on it is atomic under the GIL
+
+    def work():
+        for i in order:
+            lo = bounds[i]
+            status[i] = kernel(bounds[i + 1] - lo, pa + lo * dim_a, *cargs, po + lo * dim_b)
+
     pool = _pool()
     futures = []
     try:
-        for i in range(1, chunks):
-            lo, hi = bounds[i], bounds[i + 1]
-            futures.append(pool.submit(kernel, hi - lo, pa + lo * dim_a, *cargs, po + lo * dim_b))
-        status = kernel(bounds[1], pa, *cargs, po)
+        futures = [pool.submit(work) for _ in range(threads - 1)]
+        work()
         for f in futures:
-            s = f.result()
-            if status == lib.MCW_OK:
-                status = s
+            if not f.cancel():  # a task no worker has started yet has nothing left to do
+                f.result()
     finally:
         _join(futures)
-    return status
+    return next((s for s in status if s != lib.MCW_OK), lib.MCW_OK)
+
+
+def _run_auto(kernel, n, pa, cargs, po, dim_a, dim_b):
+    """``threads=None`` for n >= auto_min points: time the kernel on the first min_chunk
+    points (at most n / 16), and split the rest over every core only if it would take
+    at least auto_seconds on one thread; otherwise finish in this thread.  Kernels differ
+    some 20x in cost per point, so the time, not the size, says whether threads pay."""
+    cores = _cpu_count()
+    probe = max(1, min(_TUNING.min_chunk, n // 16))
+    t0 = _perf_counter()
+    first = kernel(probe, pa, *cargs, po)
+    elapsed = _perf_counter() - t0
+    rest = n - probe
+    if first not in (lib.MCW_OK, lib.MCW_ERR_INPUT) or rest == 0:
+        return first  # a bad parameter: every piece would say the same
+    pa, po = pa + probe * dim_a, po + probe * dim_b
+    if cores > 1 and elapsed * rest >= _TUNING.auto_seconds * probe:
+        status = _run_pieces(kernel, min(cores, max(1, rest // max(1, _TUNING.min_chunk))),
+                             rest, pa, cargs, po, dim_a, dim_b)
+    else:
+        status = kernel(rest, pa, *cargs, po)
+    return first if first != lib.MCW_OK else status
 
 
 def _frozen(value):
@@ -419,13 +463,17 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
             cargs.append(c)
             keep.append(k)
         n = a.size // dim_a
-        chunks = _chunk_count(wanted, n)
         actype = _ARRAY_CTYPES[a.dtype]
-        if chunks == 1:
-            status = kernels[a.dtype](n, ffi.from_buffer(actype, a), *cargs,
-                                      ffi.from_buffer(actype, res, require_writable=True))
+        kernel = kernels[a.dtype]
+        pa = ffi.from_buffer(actype, a)
+        po = ffi.from_buffer(actype, res, require_writable=True)
+        if wanted < 0:
+            status = (kernel(n, pa, *cargs, po) if n < _TUNING.auto_min else
+                      _run_auto(kernel, n, pa, cargs, po, dim_a, dim_b))
         else:
-            status = _run_chunks(kernels[a.dtype], chunks, n, a, cargs, res, dim_a, dim_b, actype)
+            nthreads = _thread_count(wanted, n)
+            status = (kernel(n, pa, *cargs, po) if nthreads == 1 else
+                      _run_pieces(kernel, nthreads, n, pa, cargs, po, dim_a, dim_b))
         raise_status(status, pyname, params, args, lambda: bad(a))
         return res
 
@@ -434,7 +482,8 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
                  "_empty": np.empty, "_fb": ffi.from_buffer, "_id": id, "_npf64": np.float64,
                  "_F32": f32, "_F64": f64, "_K32": kernels[f32], "_K64": kernels[f64],
                  "_C32": caches[f32], "_C64": caches[f64], "_TUNING": _TUNING,
-                 "_T32": ffi.typeof("float[]"), "_T64": ffi.typeof("double[]")}
+                 "_T32": ffi.typeof("float[]"), "_T64": ffi.typeof("double[]"),
+                 "_auto": _run_auto}
     assert lib.MCW_OK == 0
     plist = []
     for i, p in enumerate(params):
@@ -477,7 +526,7 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
         f"            _n = {other[1]}; _os = {other[2]}",
         "        else:",
         "            _k = None",
-        f"        if {' and '.join(conds)} and _n < _TUNING.auto_min:",
+        f"        if {' and '.join(conds)}:",
         "            try:",
     ]
     cargs = []
@@ -509,7 +558,10 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
         "            except ValueError:  # not C-contiguous",
         "                _k = None",
         "            if _k is not None:",
-        f"                _st = _k(_n, _a, {''.join(c + ', ' for c in cargs)}_o)",
+        "                if _n < _TUNING.auto_min:",
+        f"                    _st = _k(_n, _a, {''.join(c + ', ' for c in cargs)}_o)",
+        "                else:",
+        f"                    _st = _auto(_k, _n, _a, ({''.join(c + ', ' for c in cargs)}), _o, {dim_a}, {dim_b})",
         "                if _st == 0:",
         "                    return _r",
         f"                _fail(_st, {x}, ({names}))",
@@ -527,10 +579,13 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
 
 _THREADS_DOC = (
     "threads : None, 'auto' or int, optional",
-    "    Split the points into this many contiguous chunks, run at once on a pool of one",
-    "    thread per core (0 or 'auto': one chunk per core; None: one thread below",
-    f"    {_TUNING.auto_min:,} points, every core from there).  The C kernels release the GIL;",
-    "    the result is the same bits for any number of threads.",
+    "    Run on this many threads: the calling one and a module pool take contiguous pieces",
+    "    of the points (0 or 'auto': one per core).  None: one thread, unless the batch has",
+    f"    at least {_TUNING.auto_min:,} points and its first {_TUNING.min_chunk:,} took long "
+    "enough that the rest",
+    f"    would take {_TUNING.auto_seconds * 1e3:g} ms or more: then one per core.  "
+    "The C kernels release the GIL; the",
+    "    result is the same bits for any number of threads.",
 )
 
 
