@@ -235,8 +235,7 @@ def _make_function(warp, kind):
     return function
 
 
-def _cpu_count():
-    """The CPUs this process may run on (its affinity mask where the OS has one)."""
+def _count_cpus():
     count = getattr(os, "process_cpu_count", None)
     if count is not None:
         n = count()
@@ -247,6 +246,18 @@ def _cpu_count():
     return max(1, n or 1)
 
 
+_CPUS = None
+
+
+def _cpu_count():
+    """The CPUs this process may run on (its affinity mask where the OS has one), read
+    once (a system call: not on every batch)."""
+    global _CPUS
+    if _CPUS is None:
+        _CPUS = _count_cpus()
+    return _CPUS
+
+
 #: Private knobs of ``threads=``: ``min_chunk``, the fewest points one piece gets (a split
 #: into smaller pieces costs more than it saves); ``pieces_per_thread``, how many pieces a
 #: batch is cut into per thread (1: one static piece each); for ``threads=None``:
@@ -254,9 +265,10 @@ def _cpu_count():
 #: ``auto_seconds``, the one-thread time of the rest of the batch (estimated from the first
 #: ``min_chunk`` points) from which it is split over every core.  Tests lower them
 #: (``_chunking``) so that splits of a few points are exercised; the values are measured
-#: (README, "Python": a pool worker takes some 0.05-0.15 ms to start on this VM).
+#: (README, "Python": on the 2-core VM of the measurements a split pays from ~1 ms of work:
+#: handing a piece to a sleeping pool worker costs ~0.05-0.1 ms there).
 _TUNING = types.SimpleNamespace(min_chunk=16384, pieces_per_thread=4, auto_min=65536,
-                                auto_seconds=5e-4)
+                                auto_seconds=1e-3)
 
 
 @contextlib.contextmanager
@@ -293,8 +305,8 @@ def _pool():
 
 def _forget_pool():
     # a forked child has none of its parent's threads: it makes a pool of its own
-    global _POOL, _POOL_LOCK
-    _POOL, _POOL_LOCK = None, threading.Lock()
+    global _POOL, _POOL_LOCK, _CPUS
+    _POOL, _POOL_LOCK, _CPUS = None, threading.Lock(), None
 
 
 if hasattr(os, "register_at_fork"):
