@@ -16,6 +16,7 @@ import math
 import numbers
 import operator
 import os
+import textwrap
 import threading
 import types
 from time import perf_counter as _perf_counter
@@ -383,7 +384,11 @@ def _run_pieces(kernel, threads, n, pa, cargs, po, dim_a, dim_b):
     pool = _pool()
     futures = []
     try:
-        futures = [pool.submit(work) for _ in range(threads - 1)]
+        for _ in range(threads - 1):
+            try:
+                futures.append(pool.submit(work))
+            except RuntimeError:  # the interpreter is shutting down: this thread does it all
+                break
         work()
         for f in futures:
             if not f.cancel():  # a task no worker has started yet has nothing left to do
@@ -589,16 +594,19 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
     return function
 
 
-_THREADS_DOC = (
-    "threads : None, 'auto' or int, optional",
-    "    Run on this many threads: the calling one and a module pool take contiguous pieces",
-    "    of the points (0 or 'auto': one per core).  None: one thread, unless the batch has",
-    f"    at least {_TUNING.auto_min:,} points and its first {_TUNING.min_chunk:,} took long "
-    "enough that the rest",
-    f"    would take {_TUNING.auto_seconds * 1e3:g} ms or more: then one per core.  "
-    "The C kernels release the GIL; the",
-    "    result is the same bits for any number of threads.",
-)
+def _threads_doc():
+    text = (f"Run on this many threads (0 or 'auto': one per core; at most one per "
+            f"{_TUNING.min_chunk:,} points): the calling one and a module pool take contiguous "
+            f"pieces of the points in turn.  None: one thread, unless the batch has at least "
+            f"{_TUNING.auto_min:,} points and its first {_TUNING.min_chunk:,} took long enough "
+            f"that the rest would take {_TUNING.auto_seconds * 1e3:g} ms or more; then one per "
+            f"core.  The C kernels release the GIL; the result is the same bits for any number "
+            f"of threads.")
+    return ("threads : None, 'auto' or int, optional",
+            *textwrap.wrap(text, 88, initial_indent="    ", subsequent_indent="    "))
+
+
+_THREADS_DOC = _threads_doc()
 
 
 def _point_name(warp):
