@@ -354,13 +354,14 @@ def _worker_phong(n):
                               if out is not None else np.empty((len(u), 3), np.float32))
 
 
-def _worker_cosine(n):
-    u = np.random.default_rng(9).random((n, 2)).astype(np.float32)
-    return u, lambda u, out: (mcwarp.square_to_cosine_hemisphere(u, out=out, threads=1)
-                              if out is not None else np.empty((len(u), 3), np.float32))
+def _worker_phong_pdf(n):
+    """As slow per point as the Phong map (both calls must last long enough to overlap)."""
+    w = mcwarp.square_to_phong_lobe(np.random.default_rng(9).random((n, 2)).astype(np.float32), 1e3)
+    return w, lambda w, out: (mcwarp.square_to_phong_lobe_pdf(w, 1e3, out=out, threads=1)
+                              if out is not None else np.empty(len(w), np.float32))
 
 
-@pytest.mark.parametrize("workers", [[_worker_phong], [_worker_phong, _worker_cosine]],
+@pytest.mark.parametrize("workers", [[_worker_phong], [_worker_phong, _worker_phong_pdf]],
                          ids=["main-thread-runs-during-C", "two-threads-inside-C"])
 def test_the_gil_is_released_during_the_c_call(workers):
     """Deterministic in what it proves: it cannot pass with the GIL held.  On a busy
