@@ -25,7 +25,7 @@ upper = $(shell echo $(1) | tr a-z A-Z)
 NONWARP_TESTS := tabulated mis estimator multijitter
 SELECT := -DMCW_SELECT_MODULES $(foreach m,$(MODULES),-DMCW_HAVE_$(call upper,$(m))=1)
 
-.PHONY: all test test-c test-headers test-select test-py report bench docs chi2-summary accuracy lib clean
+.PHONY: vecreport all test test-c test-headers test-select test-py report bench docs chi2-summary accuracy lib clean
 
 all: $(VENV)/.built
 
@@ -100,6 +100,11 @@ docs: $(VENV)/.built
 
 chi2-summary: $(VENV)/.built
 	$(PY) tests/chi2_summary.py
+
+# The compiler's vectorisation report of every batch kernel at every instruction-set
+# level (docs/vectorisation.md); fails when a kernel listed as vectorised stops being so.
+vecreport:
+	$(PYTHON) python/mcwarp/_vecreport.py
 
 accuracy: $(VENV)/.built
 	$(PY) -m mcwarp.accuracy
