@@ -22,10 +22,11 @@ HEADERS := $(wildcard csrc/mcwarp/*.h csrc/mcwarp/impl/*.h csrc/mcwarp/impl/*.in
 SOURCES := $(ALL_MODULES:%=csrc/%.c) csrc/registry.c
 upper = $(shell echo $(1) | tr a-z A-Z)
 # C tests of the modules that are not registry warps (tests/c/test_<name>.c).
-NONWARP_TESTS := tabulated mis estimator multijitter
+NONWARP_TESTS := tabulated mis estimator multijitter vmath
 SELECT := -DMCW_SELECT_MODULES $(foreach m,$(MODULES),-DMCW_HAVE_$(call upper,$(m))=1)
 
-.PHONY: all test test-c test-headers test-select test-py report bench docs chi2-summary accuracy lib clean
+.PHONY: all test test-c test-headers test-select test-py report bench docs chi2-summary accuracy lib clean \
+	vecreport-vmath bench-vmath
 
 all: $(VENV)/.built
 
@@ -54,7 +55,33 @@ $(BUILD)/test_core: tests/c/test_core.c tests/c/check.h $(SOURCES) $(HEADERS)
 # The C tests of NONWARP_TESTS, one program each.
 $(NONWARP_TESTS:%=$(BUILD)/test_%): $(BUILD)/test_%: tests/c/test_%.c tests/c/check.h $(SOURCES) $(HEADERS)
 	@mkdir -p $(BUILD)
-	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc $< $(SOURCES) -lm -o $@
+	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc $< $(filter %.o,$^) $(SOURCES) -lm -o $@
+
+# test_vmath also links the vmath loops built at -O2, for its bit-identity check across builds.
+$(BUILD)/test_vmath: $(BUILD)/vmath_loop_O2.o
+$(BUILD)/vmath_loop_O2.o: tests/c/vmath_loop.c $(HEADERS)
+	@mkdir -p $(BUILD)
+	$(CC) $(CWARN) $(subst -O3,-O2,$(CFLAGS_FP)) -DVL_PREFIX=vlo2_ -Icsrc -c $< -o $@
+
+# The vmath functions (impl/vmath.inl) must not stop vectorisation: every loop marked
+# VMATH-LOOP in tests/c/vmath_loop.c (default ISA, -mavx2, -mavx512f) and in
+# tests/c/test_vmath.c (loops with target attributes) must be reported vectorised.
+VMATH_VEC := tests/c/vmath_loop.c: tests/c/vmath_loop.c:-mavx2 tests/c/vmath_loop.c:-mavx512f tests/c/test_vmath.c:
+vecreport-vmath:
+	@fail=0; for fi in $(VMATH_VEC); do f=$${fi%%:*}; isa=$${fi#*:}; \
+	  rep=$$($(CC) $(CWARN) $(CFLAGS_FP) $$isa -Icsrc -c $$f -o /dev/null -fopt-info-vec-optimized 2>&1); \
+	  lines=$$(grep -n '/\* VMATH-LOOP \*/' $$f | cut -d: -f1); \
+	  for l in $$lines; do echo "$$rep" | grep -q "^$$f:$$l:.*loop vectorized" || \
+	    { echo "NOT VECTORISED: $$f:$$l $$isa"; fail=1; }; done; \
+	  echo "vecreport-vmath: $$f $${isa:-(default ISA)}: $$(echo $$lines | wc -w) loops checked"; \
+	done; exit $$fail
+
+# Microbenchmark of the vmath functions against libm, ns/value at each ISA (not a test).
+bench-vmath:
+	@mkdir -p $(BUILD)
+	@for isa in "" -mavx2 -mavx512f; do \
+	  $(CC) $(CWARN) $(CFLAGS_FP) $$isa -DVMATH_BENCH -Icsrc tests/c/vmath_loop.c -lm -o $(BUILD)/bench_vmath && \
+	  ./$(BUILD)/bench_vmath || exit 1; done
 
 # Each public header compiles alone, in a translation unit of its own.
 test-headers:

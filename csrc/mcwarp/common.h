@@ -34,10 +34,12 @@ MCW__DEFINE_TYPES(double, f64)
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
 #include "mcwarp/impl/common.inl"
+#include "mcwarp/impl/vmath.inl"
 #include "mcwarp/impl/prec_end.h"
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
 #include "mcwarp/impl/common.inl"
+#include "mcwarp/impl/vmath.inl"
 #include "mcwarp/impl/prec_end.h"
 
 #endif /* MCWARP_COMMON_H */
