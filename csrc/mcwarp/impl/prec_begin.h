@@ -7,8 +7,11 @@
  *   MCW_FN(name)      name_f32 / name_f64        MCW_FN_N(name)  name_f32_n / name_f64_n
  *   MCW_R(lit)        a literal of the real type (1.5 -> 1.5f in float32)
  *   MCW_VEC2/3/4, MCW_FRAME   the vector and frame types of this precision
- *   MCW_SQRT, MCW_EXP, ...  the libm functions of this precision (MCW_ERF / MCW_ERFC are
- *                     C99 erf / erfc; MCW_FMA is C99 fma:
+ *   MCW_SQRT, MCW_EXP, ...  the elementary functions of this precision: MCW_EXP, MCW_EXPM1,
+ *                     MCW_LOG, MCW_LOG1P and MCW_ATAN2 are mcwarp's own vectorisable
+ *                     mcw_exp, ... (impl/vmath.inl: branch-free, stated ulp bounds, the
+ *                     same bits at every instruction-set level); the rest are libm's
+ *                     (MCW_ERF / MCW_ERFC are C99 erf / erfc; MCW_FMA is C99 fma:
  *                     exact products for error-free transformations, correct whatever
  *                     the compiler's contraction setting; software where the CPU has none)
  *   MCW_MIN_NORMAL    the smallest normal number (2^-126 / 2^-1022)
@@ -37,13 +40,13 @@
 #define MCW_VEC4 mcw_vec4_f32
 #define MCW_FRAME mcw_frame_f32
 #define MCW_SQRT sqrtf
-#define MCW_EXP expf
-#define MCW_EXPM1 expm1f
-#define MCW_LOG logf
-#define MCW_LOG1P log1pf
+#define MCW_EXP MCW_FN(mcw_exp)
+#define MCW_EXPM1 MCW_FN(mcw_expm1)
+#define MCW_LOG MCW_FN(mcw_log)
+#define MCW_LOG1P MCW_FN(mcw_log1p)
 #define MCW_SIN sinf
 #define MCW_COS cosf
-#define MCW_ATAN2 atan2f
+#define MCW_ATAN2 MCW_FN(mcw_atan2)
 #define MCW_FABS fabsf
 #define MCW_COPYSIGN copysignf
 #define MCW_FMA fmaf
@@ -68,13 +71,13 @@
 #define MCW_VEC4 mcw_vec4_f64
 #define MCW_FRAME mcw_frame_f64
 #define MCW_SQRT sqrt
-#define MCW_EXP exp
-#define MCW_EXPM1 expm1
-#define MCW_LOG log
-#define MCW_LOG1P log1p
+#define MCW_EXP MCW_FN(mcw_exp)
+#define MCW_EXPM1 MCW_FN(mcw_expm1)
+#define MCW_LOG MCW_FN(mcw_log)
+#define MCW_LOG1P MCW_FN(mcw_log1p)
 #define MCW_SIN sin
 #define MCW_COS cos
-#define MCW_ATAN2 atan2
+#define MCW_ATAN2 MCW_FN(mcw_atan2)
 #define MCW_FABS fabs
 #define MCW_COPYSIGN copysign
 #define MCW_FMA fma
