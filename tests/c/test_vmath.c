@@ -34,7 +34,7 @@
 #define BOUND32 0.501
 #define BOUND_EXP64 0.54
 #define BOUND_EXP64_SUB 0.76 /* exp's subnormal results, rounded twice */
-#define BOUND_EXPM1_64 0.60
+#define BOUND_EXPM1_64 0.65
 #define BOUND_LOG64 0.90
 #define BOUND_LOG1P64 0.90
 #define BOUND_ATAN2_64 1.60

@@ -139,6 +139,11 @@ static volatile double sink;
 } while (0)
 
 int main(void) {
+#if defined(__AVX512F__)
+    if (!__builtin_cpu_supports("avx512f")) { printf("vmath microbenchmark -mavx512f: skipped, no AVX-512F\n"); return 0; }
+#elif defined(__AVX2__)
+    if (!__builtin_cpu_supports("avx2")) { printf("vmath microbenchmark -mavx2: skipped, no AVX2\n"); return 0; }
+#endif
     printf("vmath microbenchmark (%s): %d values in cache, median of %d rounds\n",
 #if defined(__AVX512F__)
            "-mavx512f",
