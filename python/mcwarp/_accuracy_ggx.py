@@ -290,14 +290,16 @@ _CAP_POLE_NOTE = (
     "the inverse holds 8 ulps (tests/test_ggx.py)")
 _BP_NOTE = (
     "cos^(n+1) is ill-conditioned: a relative error e of the point's 1 - cos(theta) = t becomes "
-    "(n + 1) t e in the pdf ((n + 1) t up to 17 at u = 1 - 2^-24, 37 at 1 - 2^-53); the pdf is "
-    "exact to a few ulps of the rounded point's own t (as for the Phong lobe)")
+    "(n + 1) t e in the pdf ((n + 1) t up to 17 at u = 1 - 2^-24, 37 at 1 - 2^-53), and so does "
+    "an error of log(cos) itself, times (n + 1) |log cos| (36 at n = 100, u = 1 - 2^-53: the "
+    "0.8 ulp of the vectorised float64 log1p are 28 ulps of pdf there); the pdf is exact to a "
+    "few ulps of the rounded point's own t (as for the Phong lobe)")
 
 
 def limit(stem, label, tag, metric):
     """Why a bound cannot hold for a row (conditioning, not sloppiness), or None."""
     if metric == "inverse" and stem in VISIBLE and not (label.endswith("wi 0deg") or label.endswith("wi -z")):
         return _CAP_POLE_NOTE
-    if metric == "pdf" and stem == "square_to_blinn_phong" and _PARAMS[(stem, label)][0] >= 1e3:
+    if metric == "pdf" and stem == "square_to_blinn_phong" and _PARAMS[(stem, label)][0] >= 100:
         return _BP_NOTE
     return None

@@ -34,10 +34,14 @@ static inline MCW_T MCW_FN(mcw__phong_t)(MCW_T ux, MCW_T exponent) {
 
 /* The density at a direction with cos(theta) = c > 0 and t = 1 - c.  log(cos) comes
  * from log1p(-t) near the axis (t computed without cancellation) and from log(c) away
- * from it, where c is accurate and t, rounded, may exceed 1 at the horizon. */
+ * from it, where c is accurate and t, rounded, may exceed 1 at the horizon.  The product
+ * n log(cos), up to -37 in the tail, is taken exactly (hi + lo, Dekker) and the exp of
+ * hi corrected by (1 + lo): its rounding would otherwise be amplified n log(cos)-fold. */
 static inline MCW_T MCW_FN(mcw__phong_density)(MCW_T t, MCW_T c, MCW_T exponent) {
     MCW_T log_cos = t < MCW_R(0.5) ? MCW_LOG1P(-t) : MCW_LOG(c);
-    MCW_T p = (exponent + 1) * MCW_INV_2PI * MCW_EXP(exponent * log_cos);
+    MCW_T hi, lo, p;
+    MCW_FN(mcw__two_prod_dekker)(exponent, log_cos, &hi, &lo);
+    p = (exponent + 1) * MCW_INV_2PI * (MCW_EXP(hi) * (1 + lo));
     return exponent >= 0 ? p : MCW_NAN;
 }
 
