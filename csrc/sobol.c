@@ -1,16 +1,28 @@
 /* csrc/sobol.c -- batch generator of mcwarp/sobol.h: points skip .. skip + n - 1 of the
  * d-dimensional Sobol sequence, row-major (n, d), one body for both precisions.
- * MCW_ERR_SIZE if d > MCW_SOBOL_MAX_DIMS or an index would reach 2^32. */
+ * MCW_ERR_SIZE if d > MCW_SOBOL_MAX_DIMS or an index would reach 2^32.  Rows in chunks, each
+ * dimension of a chunk by the incremental recurrence below, then scrambled and stored: the
+ * same bits as mcw_sobol point by point (tests/c/test_pointsets.c compares them). */
 #include "mcwarp/sobol.h"
 #include "mcwarp/batch.h"
+#include "mcwarp/impl/points_isa.h"
+
+/* Rows per chunk: each dimension of a chunk is computed into a buffer of its own
+ * (structure of arrays, MCW__SCHUNK x d values on the stack), then the chunk's rows are
+ * written one after the other. */
+#define MCW__SCHUNK 128
 
 /* Consecutive points incrementally: from index i to i + 1 the bits 0..t flip, where t
- * is the number of trailing ones of i, so x(i + 1) = x(i) ^ (V_0 ^ ... ^ V_t). */
-static void mcw__sobol_prefix_xor(unsigned dim, uint32_t prefix[32]) {
+ * is the number of trailing ones of i, so x(i + 1) = x(i) ^ (V_0 ^ ... ^ V_t).  Bit
+ * reversal is linear over xor, so the reversed points (the domain in which Owen
+ * scrambling hashes, mcw_owen_scramble_u32) follow the same recurrence with reversed
+ * direction numbers.  prefix[32] (after index 2^32 - 1, never used) is 0. */
+static void mcw__sobol_prefix_xor(unsigned dim, int reversed, uint32_t prefix[33]) {
     const uint32_t *v = mcw__sobol_matrix(dim);
     uint32_t acc = 0;
     int k;
-    for (k = 0; k < 32; ++k) prefix[k] = acc ^= v[k];
+    for (k = 0; k < 32; ++k) prefix[k] = acc ^= reversed ? mcw_reverse_bits_u32(v[k]) : v[k];
+    prefix[32] = 0;
 }
 
 static unsigned mcw__trailing_ones(uint32_t i) {
@@ -22,25 +34,68 @@ static unsigned mcw__trailing_ones(uint32_t i) {
     return t;
 }
 
+/* Owen scrambling (mcw_owen_scramble_u32) of a value given bit-reversed. */
+static inline uint32_t mcw__owen_reversed(uint32_t x, uint32_t seed) {
+    x ^= x * 0x3d20adeau;
+    x += seed;
+    x *= (seed >> 16) | 1u;
+    x ^= x * 0x05526c56u;
+    x ^= x * 0x53a22864u;
+    return mcw_reverse_bits_u32(x);
+}
+
+/* One dimension of m consecutive points as 32-bit fractions into x: *acc is the
+ * (reversed, if scramble) value of the first and becomes that of the point after the
+ * last; t[r] is the number of trailing ones of the index of point r; prefix is
+ * mcw__sobol_prefix_xor's.  Then Owen-scrambled with dim_seed if scramble.  One body per
+ * instruction-set level (mcwarp/impl/points_isa.h). */
+#define MCW__SOBOL_FILL(isa, attr)                                                          \
+    attr static void mcw__sobol_fill_##isa(size_t m, const unsigned char *t,                \
+                                           const uint32_t *prefix, uint32_t *acc,           \
+                                           int scramble, uint32_t dim_seed,                 \
+                                           uint32_t *restrict x) {                          \
+        uint32_t a = *acc;                                                                  \
+        size_t r;                                                                           \
+        for (r = 0; r < m; ++r) {                                                           \
+            x[r] = a;                                                                       \
+            a ^= prefix[t[r]];                                                              \
+        }                                                                                   \
+        *acc = a;                                                                           \
+        if (scramble)                                                                       \
+            for (r = 0; r < m; ++r) x[r] = mcw__owen_reversed(x[r], dim_seed);              \
+    }
+MCW__POINTS_VARIANTS(MCW__SOBOL_FILL)
+
 #define MCW__SOBOL_BATCH                                                                    \
     int MCW_FN_N(mcw_sobol)(size_t n, size_t d, uint64_t skip, uint32_t seed, int scramble,  \
                             MCW_T *out) {                                                    \
-        size_t i, j;                                                                        \
+        size_t i0, j, r;                                                                    \
+        uint32_t prefix[MCW_SOBOL_MAX_DIMS][33], acc[MCW_SOBOL_MAX_DIMS];                   \
+        uint32_t dim_seed[MCW_SOBOL_MAX_DIMS], x[MCW_SOBOL_MAX_DIMS * MCW__SCHUNK];         \
+        unsigned char t[MCW__SCHUNK];                                                       \
+        int isa;                                                                            \
         if (n == 0 || d == 0) return MCW_OK;                                                \
         if (!out) return MCW_ERR_NULL;                                                      \
         if (d > MCW_SOBOL_MAX_DIMS || skip > 0xffffffffu || n > 0xffffffffu - skip + 1u)    \
             return MCW_ERR_SIZE;                                                            \
+        isa = mcw__points_isa();                                                            \
         for (j = 0; j < d; ++j) {                                                           \
-            uint32_t prefix[32];                                                            \
-            uint32_t dim_seed = mcw_sobol_dim_seed(seed, (unsigned)j);                      \
-            uint32_t index = (uint32_t)skip;                                                \
-            uint32_t x = mcw_sobol_u32(index, (unsigned)j);                                 \
-            mcw__sobol_prefix_xor((unsigned)j, prefix);                                     \
-            for (i = 0; i < n; ++i, ++index) {                                              \
-                out[i * d + j] = MCW_FN(mcw__unit_from_u32)(                                \
-                    scramble ? mcw_owen_scramble_u32(x, dim_seed) : x);                     \
-                if (i + 1 < n) x ^= prefix[mcw__trailing_ones(index)];                      \
-            }                                                                               \
+            mcw__sobol_prefix_xor((unsigned)j, scramble, prefix[j]);                        \
+            acc[j] = mcw_sobol_u32((uint32_t)skip, (unsigned)j);                            \
+            if (scramble) acc[j] = mcw_reverse_bits_u32(acc[j]);                            \
+            dim_seed[j] = mcw_sobol_dim_seed(seed, (unsigned)j);                            \
+        }                                                                                   \
+        for (i0 = 0; i0 < n; i0 += MCW__SCHUNK) {                                           \
+            size_t m = n - i0 < MCW__SCHUNK ? n - i0 : MCW__SCHUNK;                         \
+            uint32_t idx = (uint32_t)(skip + i0);                                           \
+            MCW_T *o = out + i0 * d;                                                        \
+            for (r = 0; r < m; ++r) t[r] = (unsigned char)mcw__trailing_ones(idx + (uint32_t)r); \
+            for (j = 0; j < d; ++j)                                                         \
+                MCW__POINTS_PICK(mcw__sobol_fill, isa)(m, t, prefix[j], &acc[j], scramble,  \
+                                                       dim_seed[j], x + j * MCW__SCHUNK);   \
+            for (r = 0; r < m; ++r)                                                         \
+                for (j = 0; j < d; ++j)                                                     \
+                    o[r * d + j] = MCW_FN(mcw__unit_from_u32)(x[j * MCW__SCHUNK + r]);      \
         }                                                                                   \
         return MCW_OK;                                                                      \
     }
