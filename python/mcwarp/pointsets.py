@@ -16,6 +16,11 @@ from ._core import _TAGS, index
 from ._mcwarp import ffi, lib
 
 
+#: Up to this size the Latin hypercube is shuffled in place in the (n, d) array (it stays
+#: in cache); above it, column by column (see latin_hypercube).
+_LHS_STRIDED_BYTES = 1 << 21
+
+
 def _dtype(dtype, fname):
     dt = np.dtype(dtype)
     if dt not in _TAGS:
@@ -23,17 +28,31 @@ def _dtype(dtype, fname):
     return dt, _TAGS[dt][0], _TAGS[dt][1]
 
 
+def _generator(rng):
+    return rng if isinstance(rng, np.random.Generator) else np.random.default_rng(rng)
+
+
+def _two_u63(gen):
+    """``gen.integers(0, 2**63, size=2, dtype=np.uint64)`` as two ints.  For numpy's default
+    bit generator, PCG64, that is the top 63 bits of two raw 64-bit draws (Lemire's bounded
+    method with a power-of-two range never rejects), which ``random_raw`` gives 4 us faster;
+    tests/test_pointsets_reference.py checks that both agree, generator state included."""
+    bg = gen.bit_generator
+    if type(bg) is np.random.PCG64:
+        return (bg.random_raw(2) >> np.uint64(1)).tolist()
+    return gen.integers(0, 2**63, size=2, dtype=np.uint64).tolist()
+
+
 def pcg32_from_rng(rng):
     """A C ``mcw_pcg32`` state seeded from ``rng`` (Generator, seed or None)."""
-    gen = np.random.default_rng(rng)
-    seed, stream = (int(v) for v in gen.integers(0, 2**63, size=2, dtype=np.uint64))
+    seed, stream = _two_u63(_generator(rng))
     state = ffi.new("mcw_pcg32 *")
     lib.mcw_pcg32_init(state, seed, stream)
     return state
 
 
 def _call(fname, c, ctype, out, *args):
-    status = c(*args, ffi.cast(ctype + " *", ffi.from_buffer(out, require_writable=True)))
+    status = c(*args, ffi.from_buffer(ctype + "[]", out, require_writable=True))
     if status != lib.MCW_OK:
         raise ValueError(f"{fname}: C generator returned status {status}")
     return out
@@ -84,9 +103,18 @@ def latin_hypercube(n, d, *, jitter=True, rng=None, dtype=np.float64):
     if n >= 2**32:
         raise ValueError(f"latin_hypercube: n must be < 2**32, got {n}")
     dt, tag, ctype = _dtype(dtype, "latin_hypercube")
-    out = np.empty((n, d), dtype=dt)
-    return _call("latin_hypercube", getattr(lib, f"mcw_latin_hypercube_{tag}_n"), ctype, out,
-                 n, d, pcg32_from_rng(rng), int(bool(jitter)))
+    c = getattr(lib, f"mcw_latin_hypercube_{tag}_n")
+    state, jit = pcg32_from_rng(rng), int(bool(jitter))
+    if d == 1 or n * d * dt.itemsize <= _LHS_STRIDED_BYTES:
+        return _call("latin_hypercube", c, ctype, np.empty((n, d), dtype=dt), n, d, state, jit)
+    # A large set column by column: the C generator draws and shuffles one column after
+    # the other from one generator, so d calls with d = 1 on the same state give the same
+    # columns, each shuffled in contiguous memory (a shuffle of a column strided across a
+    # large array misses the cache on nearly every swap); then one transposing copy.
+    cols = np.empty((d, n), dtype=dt)
+    for j in range(d):
+        _call("latin_hypercube", c, ctype, cols[j], n, 1, state, jit)
+    return np.ascontiguousarray(cols.T)
 
 
 def sample_uniform_disk_rejection(n, *, rng=None, dtype=np.float64):
@@ -121,7 +149,7 @@ def _qmc(kind, n, d, scramble, rng, skip, dtype, max_dims):
     if kind == "sobol" and skip + n > 2**32:
         raise ValueError(f"{fname}: skip + n must be <= 2**32, got {skip + n}")
     dt, tag, ctype = _dtype(dtype, fname)
-    seed = int(np.random.default_rng(rng).integers(0, 2**32, dtype=np.uint64)) if scramble else 0
+    seed = int(_generator(rng).integers(0, 2**32, dtype=np.uint64)) if scramble else 0
     out = np.empty((n, d), dtype=dt)
     return _call(fname, getattr(lib, f"mcw_{kind}_{tag}_n"), ctype, out, n, d, skip, seed,
                  int(bool(scramble)))

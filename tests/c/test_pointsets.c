@@ -28,7 +28,7 @@
 static double bd[NMAX * DMAX], rd[NMAX * DMAX];
 static float bf[NMAX * DMAX], rf[NMAX * DMAX];
 
-static const size_t NS[] = {1, 2, 3, 7, 100, 127, 128, 129, 511, 512, 513, 2047, 2048, 2049, 4097};
+static const size_t NS[] = {1, 2, 3, 7, 15, 16, 17, 100, 127, 128, 129, 511, 512, 513, 2047, 2048, 2049, 4097};
 static const size_t DS[] = {1, 2, 3, 8, 33, 64};
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -129,32 +129,32 @@ static int same_state(const mcw_pcg32 *a, const mcw_pcg32 *b) {
     return a->state == b->state && a->inc == b->inc;
 }
 
-static void stratified_cases(void) {
+static void stratified_cases(const char *level) {
     size_t a, b;
     int jitter;
     for (a = 0; a < COUNT(NS); ++a)
         for (jitter = 0; jitter < 2; ++jitter) {
             size_t n = NS[a];
             mcw_pcg32 g1, g2;
-            sprintf(what, "stratified_1d n=%zu jitter=%d", n, jitter);
+            sprintf(what, "stratified_1d n=%zu jitter=%d (f64, f32)", n, jitter);
             mcw_pcg32_seed(&g1, n, 5u);
             g2 = g1;
             ref_stratified_f64(n, &g1, jitter, rd);
             check(mcw_stratified_1d_f64_n(n, &g2, jitter, bd) == MCW_OK &&
-                      !memcmp(bd, rd, n * sizeof(double)) && same_state(&g1, &g2), what, "f64");
+                      !memcmp(bd, rd, n * sizeof(double)) && same_state(&g1, &g2), what, level);
             ref_stratified_f32(n, &g1, jitter, rf);
             check(mcw_stratified_1d_f32_n(n, &g2, jitter, bf) == MCW_OK &&
-                      !memcmp(bf, rf, n * sizeof(float)) && same_state(&g1, &g2), what, "f32");
+                      !memcmp(bf, rf, n * sizeof(float)) && same_state(&g1, &g2), what, level);
             for (b = 0; b < COUNT(DS); ++b) {
                 size_t d = DS[b];
                 if (n * d > 200000) continue;
                 sprintf(what, "latin_hypercube n=%zu d=%zu jitter=%d", n, d, jitter);
                 ref_lhs_f64(n, d, &g1, jitter, rd);
                 check(mcw_latin_hypercube_f64_n(n, d, &g2, jitter, bd) == MCW_OK &&
-                          !memcmp(bd, rd, n * d * sizeof(double)) && same_state(&g1, &g2), what, "f64");
+                          !memcmp(bd, rd, n * d * sizeof(double)) && same_state(&g1, &g2), what, level);
                 ref_lhs_f32(n, d, &g1, jitter, rf);
                 check(mcw_latin_hypercube_f32_n(n, d, &g2, jitter, bf) == MCW_OK &&
-                          !memcmp(bf, rf, n * d * sizeof(float)) && same_state(&g1, &g2), what, "f32");
+                          !memcmp(bf, rf, n * d * sizeof(float)) && same_state(&g1, &g2), what, level);
             }
         }
     {
@@ -168,10 +168,10 @@ static void stratified_cases(void) {
                 sprintf(what, "jittered_2d %zu x %zu jitter=%d", nx, ny, jitter);
                 ref_jittered_f64(nx, ny, &g1, jitter, rd);
                 check(mcw_jittered_2d_f64_n(nx, ny, &g2, jitter, bd) == MCW_OK &&
-                          !memcmp(bd, rd, 2 * nx * ny * sizeof(double)) && same_state(&g1, &g2), what, "f64");
+                          !memcmp(bd, rd, 2 * nx * ny * sizeof(double)) && same_state(&g1, &g2), what, level);
                 ref_jittered_f32(nx, ny, &g1, jitter, rf);
                 check(mcw_jittered_2d_f32_n(nx, ny, &g2, jitter, bf) == MCW_OK &&
-                          !memcmp(bf, rf, 2 * nx * ny * sizeof(float)) && same_state(&g1, &g2), what, "f32");
+                          !memcmp(bf, rf, 2 * nx * ny * sizeof(float)) && same_state(&g1, &g2), what, level);
             }
     }
 }
@@ -203,7 +203,6 @@ int main(void) {
     static const char *names[] = {"portable", "avx2", "avx512"};
     int level, levels = 0;
     mod_cases();
-    stratified_cases();
     for (level = MCW__PISA_PORTABLE; level <= MCW__PISA_AVX512; ++level) {
         if (!mcw__points_isa_supported(level)) {
             printf("point sets: level %s not on this CPU or build\n", names[level]);
@@ -212,6 +211,7 @@ int main(void) {
         setenv("MCWARP_ISA", names[level], 1);
         check(mcw__points_isa() == level, "MCWARP_ISA selects the level", names[level]);
         qmc_cases(names[level]);
+        stratified_cases(names[level]);
         ++levels;
     }
     printf("point sets: %d levels compared\n", levels);

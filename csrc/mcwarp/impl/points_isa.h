@@ -24,7 +24,7 @@
 #define MCW__POINTS_X86 1
 #define MCW__ATTR_PORTABLE
 #define MCW__ATTR_AVX2 __attribute__((target("avx2")))
-#define MCW__ATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw,prefer-vector-width=512")))
+#define MCW__ATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")))
 #define MCW__POINTS_VARIANTS(X)                                                             \
     X(portable, MCW__ATTR_PORTABLE)                                                         \
     X(avx2, MCW__ATTR_AVX2)                                                                 \
@@ -62,7 +62,7 @@ static inline int mcw__points_isa_supported(int level) {
     if (level == MCW__PISA_AVX2) return __builtin_cpu_supports("avx2") != 0;
     if (level == MCW__PISA_AVX512)
         return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-               __builtin_cpu_supports("avx512bw");
+               __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
 #endif
     return level == MCW__PISA_PORTABLE;
 }
