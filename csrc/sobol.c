@@ -26,12 +26,16 @@ static void mcw__sobol_prefix_xor(unsigned dim, int reversed, uint32_t prefix[33
 }
 
 static unsigned mcw__trailing_ones(uint32_t i) {
+#if defined(__GNUC__) || defined(__clang__)
+    return i == 0xffffffffu ? 32u : (unsigned)__builtin_ctz(~i);
+#else
     unsigned t = 0;
     while (i & 1u) {
         i >>= 1;
         ++t;
     }
     return t;
+#endif
 }
 
 /* Owen scrambling (mcw_owen_scramble_u32) of a value given bit-reversed. */

@@ -24,7 +24,11 @@
 #define MCW__POINTS_X86 1
 #define MCW__ATTR_PORTABLE
 #define MCW__ATTR_AVX2 __attribute__((target("avx2")))
+#if defined(__clang__)
+#define MCW__ATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq")))
+#else /* GCC: full-width vectors (its generic tuning may otherwise prefer 256 bits) */
 #define MCW__ATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")))
+#endif
 #define MCW__POINTS_VARIANTS(X)                                                             \
     X(portable, MCW__ATTR_PORTABLE)                                                         \
     X(avx2, MCW__ATTR_AVX2)                                                                 \
