@@ -26,8 +26,8 @@
 #include "mcwarp/batch.h"
 #include "mcwarp/impl/points_isa.h"
 
-#define MCW__HCHUNK 2048 /* rows per chunk */
-#define MCW__HTABLE 512  /* entries of the largest low-digit table (>= the largest base) */
+#define MCW__HCHUNK 4096 /* rows per chunk */
+#define MCW__HTABLE 1024 /* entries of the largest low-digit table (>= the largest base) */
 
 /* One dimension's constants and low-digit table. */
 typedef struct {

@@ -46,7 +46,7 @@
                      (double)(int32_t)(draw[2 * l + 1] >> 6u)) * 0x1p-53;                   \
         }                                                                                   \
     }
-MCW__POINTS_VARIANTS(MCW__JITTER_FILL)
+MCW__POINTS_VARIANTS_DQ(MCW__JITTER_FILL)
 
 /* ((double)(i0 + r) + xi[r]) / n for r < m, the value of mcw_stratified_1d before its
  * rounding to the working precision (i0 + m <= n < 2^53, so i0 + r is exact in double). */
@@ -57,7 +57,7 @@ MCW__POINTS_VARIANTS(MCW__JITTER_FILL)
         size_t r;                                                                           \
         for (r = 0; r < m; ++r) v[r] = (base + (double)(int32_t)r + xi[r]) / dn;            \
     }
-MCW__POINTS_VARIANTS(MCW__STRATA)
+MCW__POINTS_VARIANTS_DQ(MCW__STRATA)
 
 /* The jitter of m (<= MCW__PBLOCK) points, one float64 each (0.5 without jitter), into xi:
  * the values of m calls of mcw_pcg32_next_f64, rng advanced past them. */

@@ -28,7 +28,7 @@
 static double bd[NMAX * DMAX], rd[NMAX * DMAX];
 static float bf[NMAX * DMAX], rf[NMAX * DMAX];
 
-static const size_t NS[] = {1, 2, 3, 7, 15, 16, 17, 100, 127, 128, 129, 511, 512, 513, 2047, 2048, 2049, 4097};
+static const size_t NS[] = {1, 2, 3, 7, 15, 16, 17, 100, 127, 128, 129, 511, 512, 513, 1023, 1024, 1025, 2047, 2048, 2049, 4095, 4096, 4097};
 static const size_t DS[] = {1, 2, 3, 8, 33, 64};
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
@@ -82,12 +82,13 @@ REFS(double, f64)
 
 static char what[200];
 
-static void qmc_cases(const char *level) {
+/* Each case's reference once, then the batch function at each level. */
+static void qmc_cases(const char *const *levels, int nlevels) {
     static const uint64_t hskips[] = {0, 1, 12345, ((uint64_t)1 << 40) + 7,
                                       ~(uint64_t)0 - 3000, (uint64_t)1 << 63};
     static const uint64_t sskips[] = {0, 1, 12345, 0xffffffffu - 4100u};
     size_t a, b, c;
-    int scr;
+    int scr, lv;
     for (a = 0; a < COUNT(NS); ++a)
         for (b = 0; b < COUNT(DS); ++b)
             for (scr = 0; scr < 2; ++scr) {
@@ -96,15 +97,18 @@ static void qmc_cases(const char *level) {
                 if (n * d > 600000) continue;
                 for (c = 0; c < COUNT(hskips); ++c) {
                     uint64_t skip = hskips[c];
-                    if (d > 8 && n > 600 && c % 2) continue; /* keep the run short */
+                    if (d > 8 && n > 600 && c != 0 && c != 4) continue; /* keep the run short */
                     sprintf(what, "halton n=%zu d=%zu skip=%llu scramble=%d", n, d,
                             (unsigned long long)skip, scr);
                     ref_halton_f64(n, d, skip, seed, scr, rd);
                     ref_halton_f32(n, d, skip, seed, scr, rf);
-                    check(mcw_halton_f64_n(n, d, skip, seed, scr, bd) == MCW_OK &&
-                              !memcmp(bd, rd, n * d * sizeof(double)), what, level);
-                    check(mcw_halton_f32_n(n, d, skip, seed, scr, bf) == MCW_OK &&
-                              !memcmp(bf, rf, n * d * sizeof(float)), what, level);
+                    for (lv = 0; lv < nlevels; ++lv) {
+                        setenv("MCWARP_ISA", levels[lv], 1);
+                        check(mcw_halton_f64_n(n, d, skip, seed, scr, bd) == MCW_OK &&
+                                  !memcmp(bd, rd, n * d * sizeof(double)), what, levels[lv]);
+                        check(mcw_halton_f32_n(n, d, skip, seed, scr, bf) == MCW_OK &&
+                                  !memcmp(bf, rf, n * d * sizeof(float)), what, levels[lv]);
+                    }
                 }
                 for (c = 0; c < COUNT(sskips); ++c) {
                     uint64_t skip = sskips[c];
@@ -113,16 +117,22 @@ static void qmc_cases(const char *level) {
                             (unsigned long long)skip, scr);
                     ref_sobol_f64(n, d, skip, seed, scr, rd);
                     ref_sobol_f32(n, d, skip, seed, scr, rf);
-                    check(mcw_sobol_f64_n(n, d, skip, seed, scr, bd) == MCW_OK &&
-                              !memcmp(bd, rd, n * d * sizeof(double)), what, level);
-                    check(mcw_sobol_f32_n(n, d, skip, seed, scr, bf) == MCW_OK &&
-                              !memcmp(bf, rf, n * d * sizeof(float)), what, level);
+                    for (lv = 0; lv < nlevels; ++lv) {
+                        setenv("MCWARP_ISA", levels[lv], 1);
+                        check(mcw_sobol_f64_n(n, d, skip, seed, scr, bd) == MCW_OK &&
+                                  !memcmp(bd, rd, n * d * sizeof(double)), what, levels[lv]);
+                        check(mcw_sobol_f32_n(n, d, skip, seed, scr, bf) == MCW_OK &&
+                                  !memcmp(bf, rf, n * d * sizeof(float)), what, levels[lv]);
+                    }
                 }
             }
     /* the last Sobol index, 2^32 - 1 */
     ref_sobol_f64(5, 3, 0xfffffffbu, 9u, 1, rd);
-    check(mcw_sobol_f64_n(5, 3, 0xfffffffbu, 9u, 1, bd) == MCW_OK && !memcmp(bd, rd, 15 * sizeof(double)),
-          "sobol up to index 2^32 - 1", level);
+    for (lv = 0; lv < nlevels; ++lv) {
+        setenv("MCWARP_ISA", levels[lv], 1);
+        check(mcw_sobol_f64_n(5, 3, 0xfffffffbu, 9u, 1, bd) == MCW_OK &&
+                  !memcmp(bd, rd, 15 * sizeof(double)), "sobol up to index 2^32 - 1", levels[lv]);
+    }
 }
 
 static int same_state(const mcw_pcg32 *a, const mcw_pcg32 *b) {
@@ -201,7 +211,8 @@ static void mod_cases(void) {
 
 int main(void) {
     static const char *names[] = {"portable", "avx2", "avx512"};
-    int level, levels = 0;
+    const char *levels[3];
+    int level, nlevels = 0;
     mod_cases();
     for (level = MCW__PISA_PORTABLE; level <= MCW__PISA_AVX512; ++level) {
         if (!mcw__points_isa_supported(level)) {
@@ -210,11 +221,11 @@ int main(void) {
         }
         setenv("MCWARP_ISA", names[level], 1);
         check(mcw__points_isa() == level, "MCWARP_ISA selects the level", names[level]);
-        qmc_cases(names[level]);
         stratified_cases(names[level]);
-        ++levels;
+        levels[nlevels++] = names[level];
     }
-    printf("point sets: %d levels compared\n", levels);
+    qmc_cases(levels, nlevels);
+    printf("point sets: %d levels compared\n", nlevels);
     printf("%d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

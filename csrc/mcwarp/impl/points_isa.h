@@ -24,18 +24,28 @@
 #define MCW__POINTS_X86 1
 #define MCW__ATTR_PORTABLE
 #define MCW__ATTR_AVX2 __attribute__((target("avx2")))
+/* AVX-512 F, VL, BW (and DQ for the kernels that multiply 64-bit lanes: with DQ, GCC also
+ * widens 32 x 32-bit multiplies through vpmullq, which is slower than vpmuludq). */
 #if defined(__clang__)
-#define MCW__ATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq")))
+#define MCW__ATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw")))
+#define MCW__ATTR_AVX512DQ __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq")))
 #else /* GCC: full-width vectors (its generic tuning may otherwise prefer 256 bits) */
-#define MCW__ATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")))
+#define MCW__ATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw,prefer-vector-width=512")))
+#define MCW__ATTR_AVX512DQ \
+    __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")))
 #endif
 #define MCW__POINTS_VARIANTS(X)                                                             \
     X(portable, MCW__ATTR_PORTABLE)                                                         \
     X(avx2, MCW__ATTR_AVX2)                                                                 \
     X(avx512, MCW__ATTR_AVX512)
+#define MCW__POINTS_VARIANTS_DQ(X)                                                          \
+    X(portable, MCW__ATTR_PORTABLE)                                                         \
+    X(avx2, MCW__ATTR_AVX2)                                                                 \
+    X(avx512, MCW__ATTR_AVX512DQ)
 #else
 #define MCW__POINTS_X86 0
 #define MCW__POINTS_VARIANTS(X) X(portable, )
+#define MCW__POINTS_VARIANTS_DQ(X) X(portable, )
 #endif
 
 /* Exact x mod b for every 32-bit x, 2 <= b < 2^31: the quotient by a multiply-high
