@@ -3,7 +3,7 @@
  * MCW_ERR_SIZE if d > MCW_HALTON_MAX_DIMS.
  *
  * The same bits as mcw_halton_value point by point (tests/c/test_pointsets.c and
- * tests/test_pointsets_fast.py compare them), computed faster:
+ * tests/test_pointsets_reference.py compare them), computed faster:
  * - Rows in chunks of MCW__HCHUNK: every dimension of a chunk is computed into a buffer of
  *   its own (structure of arrays), then stored into the chunk's rows, which stay in cache.
  * - The low L digits of the index come from a table of b^L entries (b^L <= MCW__HTABLE),

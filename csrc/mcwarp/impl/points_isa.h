@@ -104,7 +104,7 @@ static inline int mcw__points_isa(void) {
      : (level) == MCW__PISA_AVX2 ? name##_avx2                                              \
                                  : name##_portable)
 #else
-#define MCW__POINTS_PICK(name, level) name##_portable
+#define MCW__POINTS_PICK(name, level) ((void)(level), name##_portable)
 #endif
 
 #endif /* MCWARP_POINTS_ISA_H */
