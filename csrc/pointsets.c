@@ -62,7 +62,9 @@ MCW__POINTS_VARIANTS_DQ(MCW__STRATA)
 /* The jitter of m (<= MCW__PBLOCK) points, one float64 each (0.5 without jitter), into xi:
  * the values of m calls of mcw_pcg32_next_f64, rng advanced past them. */
 static void mcw__jitters(mcw_pcg32 *rng, int jitter, size_t m, double *xi, int isa) {
-    size_t r, blocks = m / (MCW__PCG_LANES / 2);
+    /* the portable level draws one at a time: baseline SSE2 (like NEON) has no 64-bit
+     * vector multiply and no per-lane shifts, so there the lanes cost more than they save */
+    size_t r, blocks = isa == MCW__PISA_PORTABLE ? 0 : m / (MCW__PCG_LANES / 2);
     if (!jitter) {
         for (r = 0; r < m; ++r) xi[r] = 0.5;
         return;

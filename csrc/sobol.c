@@ -38,14 +38,31 @@ static unsigned mcw__trailing_ones(uint32_t i) {
 #endif
 }
 
-/* Owen scrambling (mcw_owen_scramble_u32) of a value given bit-reversed. */
-static inline uint32_t mcw__owen_reversed(uint32_t x, uint32_t seed) {
+/* mcw_reverse_bits_u32 in a form that vectorises without a byte shuffle: bits, pairs, then
+ * the four nibbles of each 16-bit half in one step, then the halves (a rotation).  The
+ * usual last two steps (bytes, halves) form a byte swap, which compilers turn into bswap,
+ * and baseline x86-64 (SSE2) has no vector byte swap, so that loop would stay scalar (22 %
+ * more instructions); with AVX2 the byte swap is one shuffle, so those levels keep it. */
+static inline uint32_t mcw__reverse_bits_vec(uint32_t x) {
+    x = ((x & 0xaaaaaaaau) >> 1) | ((x & 0x55555555u) << 1);
+    x = ((x & 0xccccccccu) >> 2) | ((x & 0x33333333u) << 2);
+    x = ((x & 0x000f000fu) << 12) | ((x & 0x00f000f0u) << 4) | ((x & 0x0f000f00u) >> 4) |
+        ((x & 0xf000f000u) >> 12);
+    return (x >> 16) | (x << 16);
+}
+#define MCW__SOBOL_REVERSE_portable mcw__reverse_bits_vec
+#define MCW__SOBOL_REVERSE_avx2 mcw_reverse_bits_u32
+#define MCW__SOBOL_REVERSE_avx512 mcw_reverse_bits_u32
+
+/* The hash of Owen scrambling (mcw_owen_scramble_u32) on a bit-reversed value: reversing
+ * its result completes the scramble. */
+static inline uint32_t mcw__owen_hash(uint32_t x, uint32_t seed) {
     x ^= x * 0x3d20adeau;
     x += seed;
     x *= (seed >> 16) | 1u;
     x ^= x * 0x05526c56u;
     x ^= x * 0x53a22864u;
-    return mcw_reverse_bits_u32(x);
+    return x;
 }
 
 /* One dimension of m consecutive points as 32-bit fractions into x: *acc is the
@@ -66,7 +83,7 @@ static inline uint32_t mcw__owen_reversed(uint32_t x, uint32_t seed) {
         }                                                                                   \
         *acc = a;                                                                           \
         if (scramble)                                                                       \
-            for (r = 0; r < m; ++r) x[r] = mcw__owen_reversed(x[r], dim_seed);              \
+            for (r = 0; r < m; ++r) x[r] = MCW__SOBOL_REVERSE_##isa(mcw__owen_hash(x[r], dim_seed)); \
     }
 MCW__POINTS_VARIANTS(MCW__SOBOL_FILL)
 
