@@ -251,3 +251,21 @@ def test_seeding_shortcut_equals_generator_integers(bitgen):
         a, b = np.random.Generator(bitgen(s)), np.random.Generator(bitgen(s))
         assert _ps._two_u63(a) == b.integers(0, 2**63, size=2, dtype=np.uint64).tolist()
         assert a.integers(0, 2**64, dtype=np.uint64) == b.integers(0, 2**64, dtype=np.uint64)
+
+
+def test_every_instruction_set_level_gives_the_same_bits(monkeypatch):
+    """MCWARP_ISA picks the point-set kernels' level per call (a level the CPU lacks falls
+    back to the best it has); every level returns the same arrays."""
+    def sets():
+        return [mcwarp.halton(3000, 9, rng=1, skip=5), mcwarp.halton(700, 4, scramble=False),
+                mcwarp.sobol(4096, 9, rng=1), mcwarp.sobol(1024, 3, scramble=False, skip=7),
+                mcwarp.latin_hypercube(3000, 3, rng=1), mcwarp.stratified_1d(5000, rng=1),
+                mcwarp.jittered_2d(70, 30, rng=1), mcwarp.halton(999, 5, rng=2, dtype=np.float32)]
+    results = {}
+    for level in ("portable", "avx2", "avx512"):
+        monkeypatch.setenv("MCWARP_ISA", level)
+        results[level] = sets()
+    for level in ("avx2", "avx512"):
+        for a, b in zip(results["portable"], results[level]):
+            assert np.all(np.isfinite(a))
+            np.testing.assert_array_equal(a, b)
