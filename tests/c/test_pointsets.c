@@ -1,6 +1,6 @@
 /* tests/c/test_pointsets.c -- the fast batch point sets (csrc/halton.c, sobol.c, pointsets.c)
  * against straightforward reference loops, bit for bit, at every instruction-set level this
- * CPU has (MCWARP_ISA, mcwarp/impl/points_isa.h).
+ * CPU has (mcw_isa_set; the kernels' variants are in mcwarp/impl/points_isa.h).
  *
  * The references are the loops the batch functions had before they were made fast: one
  * scalar call per coordinate (mcw_halton_f64 / mcw_sobol_f64 of the headers), and one
@@ -9,7 +9,6 @@
  * in the same state.  Sizes straddle the chunk, segment and table sizes; skips include
  * indices near 2^32 (Sobol's end) and 2^64 (Halton wraps); both precisions, scrambled and
  * not.  Also: the multiply-high remainder of points_isa.h equals % for every base. */
-#define _POSIX_C_SOURCE 200112L
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -83,7 +82,7 @@ REFS(double, f64)
 static char what[200];
 
 /* Each case's reference once, then the batch function at each level. */
-static void qmc_cases(const char *const *levels, int nlevels) {
+static void qmc_cases(const int *levels, int nlevels) {
     static const uint64_t hskips[] = {0, 1, 12345, ((uint64_t)1 << 40) + 7,
                                       ~(uint64_t)0 - 3000, (uint64_t)1 << 63};
     static const uint64_t sskips[] = {0, 1, 12345, 0xffffffffu - 4100u};
@@ -103,11 +102,11 @@ static void qmc_cases(const char *const *levels, int nlevels) {
                     ref_halton_f64(n, d, skip, seed, scr, rd);
                     ref_halton_f32(n, d, skip, seed, scr, rf);
                     for (lv = 0; lv < nlevels; ++lv) {
-                        setenv("MCWARP_ISA", levels[lv], 1);
+                        mcw_isa_set(levels[lv]);
                         check(mcw_halton_f64_n(n, d, skip, seed, scr, bd) == MCW_OK &&
-                                  !memcmp(bd, rd, n * d * sizeof(double)), what, levels[lv]);
+                                  !memcmp(bd, rd, n * d * sizeof(double)), what, mcw_isa_name(levels[lv]));
                         check(mcw_halton_f32_n(n, d, skip, seed, scr, bf) == MCW_OK &&
-                                  !memcmp(bf, rf, n * d * sizeof(float)), what, levels[lv]);
+                                  !memcmp(bf, rf, n * d * sizeof(float)), what, mcw_isa_name(levels[lv]));
                     }
                 }
                 for (c = 0; c < COUNT(sskips); ++c) {
@@ -118,20 +117,20 @@ static void qmc_cases(const char *const *levels, int nlevels) {
                     ref_sobol_f64(n, d, skip, seed, scr, rd);
                     ref_sobol_f32(n, d, skip, seed, scr, rf);
                     for (lv = 0; lv < nlevels; ++lv) {
-                        setenv("MCWARP_ISA", levels[lv], 1);
+                        mcw_isa_set(levels[lv]);
                         check(mcw_sobol_f64_n(n, d, skip, seed, scr, bd) == MCW_OK &&
-                                  !memcmp(bd, rd, n * d * sizeof(double)), what, levels[lv]);
+                                  !memcmp(bd, rd, n * d * sizeof(double)), what, mcw_isa_name(levels[lv]));
                         check(mcw_sobol_f32_n(n, d, skip, seed, scr, bf) == MCW_OK &&
-                                  !memcmp(bf, rf, n * d * sizeof(float)), what, levels[lv]);
+                                  !memcmp(bf, rf, n * d * sizeof(float)), what, mcw_isa_name(levels[lv]));
                     }
                 }
             }
     /* the last Sobol index, 2^32 - 1 */
     ref_sobol_f64(5, 3, 0xfffffffbu, 9u, 1, rd);
     for (lv = 0; lv < nlevels; ++lv) {
-        setenv("MCWARP_ISA", levels[lv], 1);
+        mcw_isa_set(levels[lv]);
         check(mcw_sobol_f64_n(5, 3, 0xfffffffbu, 9u, 1, bd) == MCW_OK &&
-                  !memcmp(bd, rd, 15 * sizeof(double)), "sobol up to index 2^32 - 1", levels[lv]);
+                  !memcmp(bd, rd, 15 * sizeof(double)), "sobol up to index 2^32 - 1", mcw_isa_name(levels[lv]));
     }
 }
 
@@ -210,19 +209,17 @@ static void mod_cases(void) {
 }
 
 int main(void) {
-    static const char *names[] = {"portable", "avx2", "avx512"};
-    const char *levels[3];
-    int level, nlevels = 0;
+    int level, levels[MCW_ISA_COUNT], nlevels = 0;
     mod_cases();
-    for (level = MCW__PISA_PORTABLE; level <= MCW__PISA_AVX512; ++level) {
-        if (!mcw__points_isa_supported(level)) {
-            printf("point sets: level %s not on this CPU or build\n", names[level]);
+    for (level = 0; level < MCW_ISA_COUNT; ++level) {
+        if (!mcw_isa_supported(level)) {
+            printf("point sets: level %s not on this CPU or build\n", mcw_isa_name(level));
             continue;
         }
-        setenv("MCWARP_ISA", names[level], 1);
-        check(mcw__points_isa() == level, "MCWARP_ISA selects the level", names[level]);
-        stratified_cases(names[level]);
-        levels[nlevels++] = names[level];
+        check(mcw_isa_set(level) == MCW_OK && mcw__points_isa() == level,
+              "mcw_isa_set selects the point sets' level", mcw_isa_name(level));
+        stratified_cases(mcw_isa_name(level));
+        levels[nlevels++] = level;
     }
     qmc_cases(levels, nlevels);
     printf("point sets: %d levels compared\n", nlevels);

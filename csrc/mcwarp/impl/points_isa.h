@@ -1,47 +1,46 @@
 /* mcwarp/impl/points_isa.h -- instruction-set variants of the point-set kernels
- * (csrc/halton.c, csrc/sobol.c), and the remainder by multiplication they use; internal
- * to those files (and their test, tests/c/test_pointsets.c).
+ * (csrc/halton.c, csrc/sobol.c, csrc/pointsets.c), and the remainder by multiplication
+ * they use; internal to those files (and their test, tests/c/test_pointsets.c).
  *
- * A hot loop is written once as a macro MCW__X(name, attr) and instantiated for each level
- * by MCW__POINTS_VARIANTS(MCW__X): name##_portable (the build's own flags), and on x86 with
- * GCC or Clang name##_avx2 and name##_avx512 (function target attributes, so one build
- * runs on any x86-64).  The loops do only integer operations and unfused double
- * multiplies and adds in a fixed order (the build pins -ffp-contract=off), so every level
- * returns the same bits (tests/c/test_pointsets.c runs each level the CPU has and compares).
- * mcw__points_isa() is the level to use now: MCWARP_ISA=portable|avx2|avx512 if set and
- * supported, else the best the CPU has.  (When the library-wide dispatch, mcw_isa_get() of
- * mcwarp/batch.h, is in, this function returns that instead.)
+ * A hot loop is written once as a macro X(isa, attr) and instantiated for each level by
+ * MCW__POINTS_VARIANTS(X): name##_portable (the build's own flags), and where the library
+ * dispatches (x86-64 with GCC or Clang, as impl/batch_macros.h decides) name##_avx2 and
+ * name##_avx512 (function target attributes, so one build runs on any x86-64).  The loops
+ * do only integer operations and unfused double multiplies and adds in a fixed order (the
+ * build pins -ffp-contract=off), so every level returns the same bits
+ * (tests/c/test_pointsets.c runs each level the CPU has and compares).  The level is the
+ * library's: mcw__isa_level() (mcw_isa_get, MCWARP_ISA, mcw_isa_set; mcwarp/batch.h).
  */
 #ifndef MCWARP_POINTS_ISA_H
 #define MCWARP_POINTS_ISA_H
 
 #include <stdint.h>
-#include <stdlib.h>
-#include <string.h>
 
-#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__i386__)) && \
-    !defined(MCW_NO_ISA_VARIANTS)
+#include "mcwarp/batch.h"
+
+#if !defined(MCW_NO_DISPATCH) && defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define MCW__POINTS_X86 1
-#define MCW__ATTR_PORTABLE
-#define MCW__ATTR_AVX2 __attribute__((target("avx2")))
+#define MCW__PATTR_PORTABLE
+#define MCW__PATTR_AVX2 __attribute__((target("avx2")))
 /* AVX-512 F, VL, BW (and DQ for the kernels that multiply 64-bit lanes: with DQ, GCC also
- * widens 32 x 32-bit multiplies through vpmullq, which is slower than vpmuludq). */
+ * widens 32 x 32-bit multiplies through vpmullq, which is slower than vpmuludq).  The
+ * level is only chosen where the CPU has all four (mcw_isa_supported). */
 #if defined(__clang__)
-#define MCW__ATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw")))
-#define MCW__ATTR_AVX512DQ __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq")))
+#define MCW__PATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw")))
+#define MCW__PATTR_AVX512DQ __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq")))
 #else /* GCC: full-width vectors (its generic tuning may otherwise prefer 256 bits) */
-#define MCW__ATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw,prefer-vector-width=512")))
-#define MCW__ATTR_AVX512DQ \
+#define MCW__PATTR_AVX512 __attribute__((target("avx512f,avx512vl,avx512bw,prefer-vector-width=512")))
+#define MCW__PATTR_AVX512DQ \
     __attribute__((target("avx512f,avx512vl,avx512bw,avx512dq,prefer-vector-width=512")))
 #endif
 #define MCW__POINTS_VARIANTS(X)                                                             \
-    X(portable, MCW__ATTR_PORTABLE)                                                         \
-    X(avx2, MCW__ATTR_AVX2)                                                                 \
-    X(avx512, MCW__ATTR_AVX512)
+    X(portable, MCW__PATTR_PORTABLE)                                                        \
+    X(avx2, MCW__PATTR_AVX2)                                                                \
+    X(avx512, MCW__PATTR_AVX512)
 #define MCW__POINTS_VARIANTS_DQ(X)                                                          \
-    X(portable, MCW__ATTR_PORTABLE)                                                         \
-    X(avx2, MCW__ATTR_AVX2)                                                                 \
-    X(avx512, MCW__ATTR_AVX512DQ)
+    X(portable, MCW__PATTR_PORTABLE)                                                        \
+    X(avx2, MCW__PATTR_AVX2)                                                                \
+    X(avx512, MCW__PATTR_AVX512DQ)
 #else
 #define MCW__POINTS_X86 0
 #define MCW__POINTS_VARIANTS(X) X(portable, )
@@ -64,44 +63,16 @@ static inline void mcw__mod_magic(uint32_t b, uint32_t *m, unsigned *s) {
     *s = l - 1u;
 }
 
-/* Levels, numbered as mcwarp/batch.h's MCW_ISA_PORTABLE, _AVX2, _AVX512. */
-#define MCW__PISA_PORTABLE 0
-#define MCW__PISA_AVX2 1
-#define MCW__PISA_AVX512 2
-
-/* Whether this build and CPU can run a level. */
-static inline int mcw__points_isa_supported(int level) {
-#if MCW__POINTS_X86
-    __builtin_cpu_init();
-    if (level == MCW__PISA_AVX2) return __builtin_cpu_supports("avx2") != 0;
-    if (level == MCW__PISA_AVX512)
-        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-               __builtin_cpu_supports("avx512bw") && __builtin_cpu_supports("avx512dq");
-#endif
-    return level == MCW__PISA_PORTABLE;
-}
-
-/* The level the point-set kernels use now. */
+/* The level the point-set kernels use now: the library's (MCW_ISA_PORTABLE, _AVX2, _AVX512). */
 static inline int mcw__points_isa(void) {
-    const char *e = getenv("MCWARP_ISA");
-    int level;
-    if (e) {
-        level = !strcmp(e, "portable") ? MCW__PISA_PORTABLE
-              : !strcmp(e, "avx2")     ? MCW__PISA_AVX2
-              : !strcmp(e, "avx512")   ? MCW__PISA_AVX512
-                                       : -1;
-        if (level >= 0 && mcw__points_isa_supported(level)) return level;
-    }
-    for (level = MCW__PISA_AVX512; level > MCW__PISA_PORTABLE; --level)
-        if (mcw__points_isa_supported(level)) return level;
-    return MCW__PISA_PORTABLE;
+    return mcw__isa_level();
 }
 
 /* name##_avx512, _avx2 or _portable (declared by MCW__POINTS_VARIANTS) for a level. */
 #if MCW__POINTS_X86
 #define MCW__POINTS_PICK(name, level)                                                       \
-    ((level) == MCW__PISA_AVX512 ? name##_avx512                                            \
-     : (level) == MCW__PISA_AVX2 ? name##_avx2                                              \
+    ((level) == MCW_ISA_AVX512 ? name##_avx512                                            \
+     : (level) == MCW_ISA_AVX2 ? name##_avx2                                              \
                                  : name##_portable)
 #else
 #define MCW__POINTS_PICK(name, level) ((void)(level), name##_portable)
