@@ -67,12 +67,16 @@ static inline MCW_T MCW_FN(mcw_square_to_uniform_cap_pdf)(MCW_VEC3 w, MCW_T one_
                                                 : (t_max == t_max ? MCW_R(0.0) : MCW_NAN);
 }
 
+/* The inverse of a cap given a valid t_max (or NaN). */
+static inline MCW_VEC2 MCW_FN(mcw__cap_to_square)(MCW_VEC3 w, MCW_T t_max) {
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(MCW_FN(mcw__one_minus_z)(w) / t_max),
+                                 MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
+}
+
 /** Inverse of mcw_square_to_uniform_cap: u = (t / t_max, phi / 2pi) in [0, 1 - ulp]^2;
  *  seam at phi = 0; directions outside the cap clamp to u.x = 1 - ulp. */
 static inline MCW_VEC2 MCW_FN(mcw_uniform_cap_to_square)(MCW_VEC3 w, MCW_T one_minus_cos) {
-    MCW_T t_max = MCW_FN(mcw__cap_t)(one_minus_cos);
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(MCW_FN(mcw__one_minus_z)(w) / t_max),
-                                 MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
+    return MCW_FN(mcw__cap_to_square)(w, MCW_FN(mcw__cap_t)(one_minus_cos));
 }
 
 /** Uniform direction in the cone of the given half-angle about +z: the cap of
@@ -90,7 +94,9 @@ static inline MCW_T MCW_FN(mcw_square_to_uniform_cone_pdf)(MCW_VEC3 w, MCW_T hal
 
 /** Inverse of mcw_square_to_uniform_cone, in [0, 1 - ulp]^2 (see the cap's). */
 static inline MCW_VEC2 MCW_FN(mcw_uniform_cone_to_square)(MCW_VEC3 w, MCW_T half_angle) {
-    return MCW_FN(mcw_uniform_cap_to_square)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle));
+    /* mcw_cone_one_minus_cos is already NaN outside the range (no second check, which
+     * would keep the batch loop from vectorising) */
+    return MCW_FN(mcw__cap_to_square)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle));
 }
 
 /* ---------------------------------------------------------------- cones about an axis
