@@ -25,7 +25,7 @@ upper = $(shell echo $(1) | tr a-z A-Z)
 NONWARP_TESTS := tabulated mis estimator multijitter
 SELECT := -DMCW_SELECT_MODULES $(foreach m,$(MODULES),-DMCW_HAVE_$(call upper,$(m))=1)
 
-.PHONY: all test test-c test-headers test-select test-py report bench docs chi2-summary accuracy lib clean
+.PHONY: all test test-c test-headers test-select test-py report bench bench-driver bench-peers docs chi2-summary accuracy lib clean
 
 all: $(VENV)/.built
 
@@ -85,8 +85,38 @@ report: $(VENV)/.built
 clean:
 	rm -rf $(BUILD) python/mcwarp/_mcwarp*.so python/mcwarp/_mcwarp.c *.egg-info python/*.egg-info
 
-bench: $(VENV)/.built
-	$(PY) -m mcwarp.bench
+# ---- `make bench` (python -m mcwarp.bench; BENCH_ARGS="--full", "--only disk" ...) ------
+# The C driver (bench/): the library compiled with the pinned flags, and the scalar loops
+# of bench/loops.c compiled three ways: as a renderer would (-O2; -O3 -march=native; both
+# GNU C, without -fno-math-errno) and with the project's flags.
+BENCH := $(BUILD)/bench
+BENCH_ISA := $(if $(shell grep -l mcw_isa_set csrc/mcwarp/*.h 2>/dev/null),-DMCWB_HAVE_ISA=1)
+BENCH_WARN := -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror
+BENCH_LOOP_FLAGS_o2 := -std=gnu99 -O2
+BENCH_LOOP_FLAGS_native := -std=gnu99 -O3 -march=native
+BENCH_LOOP_FLAGS_proj := -std=c99 $(CFLAGS_FP)
+BENCH_OBJS := $(SOURCES:csrc/%.c=$(BENCH)/obj/%.o) $(BENCH)/bench.o \
+              $(BENCH)/loops_o2.o $(BENCH)/loops_native.o $(BENCH)/loops_proj.o
+BENCH_ARGS ?=
+
+$(BENCH)/obj/%.o: csrc/%.c $(HEADERS)
+	@mkdir -p $(@D)
+	$(CC) $(CWARN) $(CFLAGS_FP) -fPIC -Icsrc -c $< -o $@
+$(BENCH)/loops_%.o: bench/loops.c bench/naive.h bench/params.h $(HEADERS)
+	@mkdir -p $(@D)
+	$(CC) $(BENCH_WARN) $(BENCH_LOOP_FLAGS_$*) -fPIC -DMCWB_TAG=$* -Icsrc -c $< -o $@
+$(BENCH)/bench.o: bench/bench.c bench/params.h $(HEADERS)
+	@mkdir -p $(@D)
+	$(CC) -std=c99 $(BENCH_WARN) $(CFLAGS_FP) $(BENCH_ISA) -fPIC -Icsrc -c $< -o $@
+$(BENCH)/libmcwbench.so: $(BENCH_OBJS)
+	$(CC) -shared $(BENCH_OBJS) -lm -lpthread -o $@
+$(BENCH)/mcwbench: bench/main.c $(BENCH_OBJS)
+	$(CC) -std=c99 $(BENCH_WARN) -O2 bench/main.c $(BENCH_OBJS) -lm -lpthread -o $@
+
+bench-driver: $(BENCH)/libmcwbench.so $(BENCH)/mcwbench
+
+bench: $(VENV)/.built bench-driver
+	$(PY) -m mcwarp.bench $(BENCH_ARGS)
 
 docs: $(VENV)/.built
 	$(PY) -m mcwarp._docs README.md
