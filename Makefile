@@ -118,6 +118,13 @@ bench-driver: $(BENCH)/libmcwbench.so $(BENCH)/mcwbench
 bench: $(VENV)/.built bench-driver
 	$(PY) -m mcwarp.bench $(BENCH_ARGS)
 
+# Mitsuba 3's mitsuba.warp (LLVM, one thread) beside mcwarp: bench/peers.sh makes .venv-peers
+# (requirements-peers.txt; libllvm19 by apt-get when root), writes bench/peers.json and the
+# docs are regenerated with its column.  Skipped with a message where it cannot be installed.
+bench-peers: $(VENV)/.built bench-driver
+	bash bench/peers.sh $(PEERS_ARGS)
+	$(PY) -m mcwarp.bench --docs-only
+
 docs: $(VENV)/.built
 	$(PY) -m mcwarp._docs README.md
 

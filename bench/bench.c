@@ -165,7 +165,7 @@ const char *mcwb_isa_name(int level) { return level == 0 ? "build" : ""; }
 static int current = -1;           /* prepared case */
 static size_t cur_n;               /* prepared N */
 static void *buf_in, *buf_out, *buf_csrc, *buf_cdst;
-static size_t cap_in, cap_out, cap_copy;
+static size_t cap_in, cap_out, cap_csrc, cap_cdst;
 static size_t copy_stride;         /* bytes a point for the copy variants */
 static int initialised;
 
@@ -237,9 +237,8 @@ int mcwb_prepare(int i, size_t n) {
     ncopy = (size_t)(c->din + c->dout > 5 ? c->din + c->dout : 5);
     buf_in = grow(buf_in, &cap_in, n * (size_t)c->din * real);
     buf_out = grow(buf_out, &cap_out, n * (size_t)(c->dout > c->src_din ? c->dout : c->src_din) * real);
-    buf_csrc = grow(buf_csrc, &cap_copy, n * ncopy * real);
-    k = cap_copy;
-    buf_cdst = grow(buf_cdst, &k, n * ncopy * real);
+    buf_csrc = grow(buf_csrc, &cap_csrc, n * ncopy * real);
+    buf_cdst = grow(buf_cdst, &cap_cdst, n * ncopy * real);
     if (!buf_in || !buf_out || !buf_csrc || !buf_cdst) return 1;
     /* uniform u on the 2^-24 grid (the same values in both precisions) */
     mcw_pcg32_seed(&rng, 20260709u, 1u);

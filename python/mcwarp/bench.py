@@ -1,16 +1,40 @@
-"""Speed of the batch kernels, as ratios measured in the same run (``make bench``).
+"""Speed of mcwarp, side by side with its baselines, in one run (``make bench``).
 
-Machines here are shared and noisy, so absolute times mean little; every figure is a
-ratio against a baseline timed in the same process, interleaved with it:
+For every registry entry (forward map, pdf, inverse) and every function of
+``mcwarp.functions()``, in float32 and float64, at N points and one or all threads:
 
-* ``copy`` -- ``numpy.copyto`` of an array the size of the output: the memory bound;
-* ``numpy`` -- the same warp written with numpy ufuncs (where one is given below).
+* ``batch`` -- the compiled batch kernel, called from C (bench/bench.c), at every ISA
+  dispatch level the CPU and build support;
+* ``inline_o2`` / ``inline_native`` / ``inline_proj`` -- the inline header function in a
+  plain C loop, compiled ``-O2``, ``-O3 -march=native`` (both without
+  ``-fno-math-errno``, as a renderer would) and with the project's flags;
+* ``naive_*`` -- the textbook formula over libm (bench/naive.h), the same three builds;
+* ``copy`` / ``copy_ref`` -- memcpy of the bytes the case reads and writes, and of
+  5 reals a point (20 B / 40 B): the memory bound, measured in the same run;
+* ``python`` (``out=`` given), ``python_alloc`` (no ``out=``), ``python_threads``
+  (``threads=``, where the wrapper has it) -- the Python call;
+* ``numpy`` -- the textbook formula in numpy (where one is given), and ``np_copy`` /
+  ``np_copy_ref`` -- ``numpy.copyto`` of the same bytes.
 
-Times are the median of repeated calls on N = 2^20 points (``--log2``).
+Machines here are shared and noisy: the variants of a case are interleaved (every
+repeat runs each once, in a rotated order) and each row keeps the median, the
+quartiles, min and max of the repeats.  Results go to ``bench/results.json`` and
+``docs/performance.md`` (with ``docs/performance.png``); ``--quick`` (the default) runs
+N = 1, 1e3, 1e5 for every case and N = 1e6, 1e7 for the warps the issue's targets name,
+in a few minutes; ``--full`` runs every N for every case.
 """
 from __future__ import annotations
 
 import argparse
+import datetime
+import gc
+import inspect
+import json
+import math
+import os
+import platform
+import re
+import subprocess
 import sys
 import time
 
@@ -18,102 +42,376 @@ import numpy as np
 
 import mcwarp
 
-# numpy versions of some warps (plain textbook forms), the "numpy" baseline
-def _np_sphere(u):
-    z = 1 - 2 * u[:, 0]
-    r = np.sqrt(np.maximum(0, 1 - z * z))
-    phi = 2 * np.pi * u[:, 1]
-    return np.stack([r * np.cos(phi), r * np.sin(phi), z], axis=-1)
+from . import _bench_driver
+from ._bench_numpy import NUMPY
+
+#: The warps the issue's "Done when" list names (f32 forward, pdf and inverse at N = 1e7;
+#: f64 forward maps): the quick run measures them at N = 1e6 and 1e7 as well.
+TARGETS_FAST = ("square_to_uniform_disk", "square_to_uniform_disk_concentric",
+                "square_to_uniform_hemisphere", "square_to_uniform_sphere",
+                "square_to_cosine_hemisphere")
+TARGETS_LOBE = ("square_to_phong_lobe", "square_to_phong_lobe_axis", "square_to_uniform_cone",
+                "square_to_uniform_cone_axis", "square_to_uniform_cap", "square_to_uniform_cap_axis")
+TARGETS = TARGETS_FAST + TARGETS_LOBE
+
+QUICK_NS = (1, 1000, 100_000, 1_000_000, 10_000_000)
+FULL_NS = QUICK_NS
+RESULTS = os.path.join(_bench_driver.ROOT, "bench", "results.json")
 
 
-def _np_cosine(u):
-    r = np.sqrt(u[:, 0])
-    phi = 2 * np.pi * u[:, 1]
-    x, y = r * np.cos(phi), r * np.sin(phi)
-    return np.stack([x, y, np.sqrt(np.maximum(0, 1 - x * x - y * y))], axis=-1)
+def is_target(case):
+    return case["stem"] in TARGETS and (case["prec"] == 32 or case["kind"] == "forward")
 
 
-def _np_phong(u, n):
-    c = (1 - u[:, 0]) ** (1 / (n + 1))
-    s = np.sqrt(np.maximum(0, 1 - c * c))
-    phi = 2 * np.pi * u[:, 1]
-    return np.stack([s * np.cos(phi), s * np.sin(phi), c], axis=-1)
+# ------------------------------------------------------------------ timing helpers
+def _calibrate(timer, target):
+    """Repetitions per timed sample so that a sample takes about `target` seconds."""
+    k = 1
+    timer(1)  # warm-up: page faults, caches, lazy binding
+    while True:
+        t = timer(k)
+        if t >= target / 10 or k >= 10**7:
+            break
+        k *= 10
+    return max(1, int(math.ceil(k * target / max(t, 1e-9))))
 
 
-NUMPY = {
-    "square_to_uniform_sphere": _np_sphere,
-    "square_to_cosine_hemisphere": _np_cosine,
-    "square_to_phong_lobe": _np_phong,
-}
-DEFAULT_PARAMS = {
-    "exponent": 100.0, "axis": (0.36, 0.48, 0.8), "half_angle": 0.3, "one_minus_cos": 0.05,
-    "ends": (0.25, 1.5), "corners": (0.5, 2.0, 1.0, 0.25), "rate": 2.0, "x_max": 3.0,
-    "vertices": ((0.2, -0.1, 1.0), (1.5, 0.3, 0.7), (-0.4, 1.1, 0.9)),
-    "triangle": ((0.2, -0.1, 1.0), (1.5, 0.3, 0.7), (-0.4, 1.1, 0.9)),
-    "rectangle": ((-0.5, -0.3, 1.2), (1.0, 0.0, 0.2), (0.0, 0.8, 0.0)),
-    "kappa": 15.0, "g": 0.6, "alpha": (0.3, 0.3), "wi": (0.6, 0.0, 0.8),
-}
+def _stats(samples):
+    s = np.sort(np.asarray(samples))
+    return {"ns_median": float(np.median(s)), "ns_min": float(s[0]), "ns_max": float(s[-1]),
+            "ns_q1": float(np.percentile(s, 25)), "ns_q3": float(np.percentile(s, 75))}
 
 
-def _median_time(fn, repeats):
-    times = []
-    for _ in range(repeats):
+def time_interleaved(timers, n, repeats, target):
+    """{key: stats} for timers {key: f(k) -> seconds for k calls}, interleaved: every
+    repeat runs each timer once, the order rotated from repeat to repeat."""
+    keys = list(timers)
+    inner = {k: _calibrate(timers[k], target) for k in keys}
+    samples = {k: [] for k in keys}
+    gc_was = gc.isenabled()
+    gc.disable()
+    try:
+        for r in range(repeats):
+            order = keys[r % len(keys):] + keys[:r % len(keys)]
+            for k in order:
+                samples[k].append(1e9 * timers[k](inner[k]) / (inner[k] * n))
+    finally:
+        if gc_was:
+            gc.enable()
+    return {k: dict(_stats(samples[k]), repeats=repeats, inner=inner[k]) for k in keys}
+
+
+def _py_loop(f, *args, **kw):
+    def run(k):
         t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return float(np.median(times))
+        for _ in range(k):
+            f(*args, **kw)
+        return time.perf_counter() - t0
+    return run
 
 
-def run(log2=20, repeats=15, seed=0):
+# ------------------------------------------------------------------ the Python side
+def _python_function(case):
+    return getattr(mcwarp, case["name"])
+
+
+def _python_params(driver, fn):
+    """The benchmark's parameter values, shaped as the Python function takes them."""
+    params = getattr(fn, "warp", None) or getattr(fn, "function", None)
+    out = []
+    for p in params.params:
+        v = driver.param(p.name)
+        out.append(v if p.size == 1 else np.asarray(v).reshape(p.shape))
+    return out
+
+
+def _has_threads(fn):
+    try:
+        return "threads" in inspect.signature(fn).parameters
+    except (TypeError, ValueError):
+        return False
+
+
+# ------------------------------------------------------------------ the run
+def plan(driver, ns, full, only):
+    pattern = re.compile(only) if only else None
+    for case in driver.cases:
+        if pattern and not pattern.search(case["name"]):
+            continue
+        for n in ns:
+            if n >= 1_000_000 and not full and not is_target(case):
+                continue
+            yield case, n
+
+
+def measure_case(driver, case, n, *, repeats, target, full, threads, levels, check_bits):
+    """The rows of one case at one N, all variants interleaved."""
+    status = driver.prepare(case, n)
+    x = driver.input_array(case, n)
+    fn = _python_function(case)
+    params = _python_params(driver, fn)
+    dtype = np.float32 if case["prec"] == 32 else np.float64
+    out_shape = (n,) if case["dim_out"] == 1 else (n, case["dim_out"])
+    out = np.empty(out_shape, dtype=dtype)
+    timers, meta = {}, {}
+    best = driver.isa_get()
+    in_cache = n <= 100_000
+    for level, name in levels:
+        def c_batch(k, level=level):
+            driver.isa_set(level)
+            return driver.time("batch", 1, k)
+        timers[("batch", name, 1)] = c_batch
+    big = n >= 100_000
+    if threads > 1 and (full or big):
+        for v in ("batch", "copy"):
+            def c_thr(k, v=v):
+                driver.isa_set(best)
+                return driver.time(v, threads, k)
+            timers[(v, levels[-1][1] if v == "batch" else "", threads)] = c_thr
+    if full or in_cache:
+        for v in ("inline_o2", "inline_native", "inline_proj",
+                  "naive_o2", "naive_native", "naive_proj"):
+            if driver.has(case, v):
+                timers[(v, "", 1)] = lambda k, v=v: driver.time(v, 1, k)
+    for v in ("copy", "copy_ref"):
+        timers[(v, "", 1)] = lambda k, v=v: driver.time(v, 1, k)
+    timers[("python", "", 1)] = _py_loop(fn, x, *params, out=out)
+    if n <= 1000:
+        timers[("python_alloc", "", 1)] = _py_loop(fn, x, *params)
+    if threads > 1 and big and _has_threads(fn):
+        timers[("python_threads", "", threads)] = _py_loop(fn, x, *params, out=out, threads=threads)
+    ref = NUMPY.get(case["name"])
+    if ref is not None and n > 1:
+        timers[("numpy", "", 1)] = _py_loop(ref, x, *params)
+    if n > 1:
+        own = n * (case["dim_in"] + case["dim_out"])
+        src, dst = np.full(own, 0.5, dtype), np.empty(own, dtype)
+        src5, dst5 = np.full(5 * n, 0.5, dtype), np.empty(5 * n, dtype)
+        timers[("np_copy", "", 1)] = _py_loop(np.copyto, dst, src)
+        timers[("np_copy_ref", "", 1)] = _py_loop(np.copyto, dst5, src5)
+    stats = time_interleaved(timers, n, repeats if n < 10_000_000 else max(3, repeats // 2), target)
+    driver.isa_set(best)
+    if check_bits:
+        # the Python call and the driver's batch kernel are the same code: same bits
+        fn(x, *params, out=out)
+        driver.time("batch", 1, 1)
+        meta["python_same_bits"] = bool(np.array_equal(out.view(np.uint8),
+                                                       driver.output_array(case, n).view(np.uint8)))
     rows = []
-    n = 2**log2
-    for dtype in (np.float32, np.float64):
-        u2 = np.random.default_rng(seed).random((n, 2)).astype(dtype)
-        for w in mcwarp.registry():
-            params = [DEFAULT_PARAMS[p.name] for p in w.params]
-            u = u2[:, 0].copy() if w.dim_in == 1 else u2
-            out = np.empty((n,) if w.dim_out == 1 else (n, w.dim_out), dtype=dtype)
-            src = np.empty_like(out)
-            src[...] = 0.5
-            ours = lambda: w.forward(u, *params, out=out)  # noqa: E731
-            copy = lambda: np.copyto(out, src)  # noqa: E731
-            ours()
-            t_ours, t_copy, t_np = [], [], []
-            ref = NUMPY.get(w.stem)
-            for _ in range(3):  # interleave, so load changes hit both alike
-                t_ours.append(_median_time(ours, repeats))
-                t_copy.append(_median_time(copy, repeats))
-                if ref is not None:
-                    t_np.append(_median_time(lambda: ref(u, *params), max(3, repeats // 3)))
-            t = min(t_ours)
-            rows.append({
-                "warp": w.stem, "dtype": np.dtype(dtype).name, "n": n,
-                "ns_per_point": 1e9 * t / n,
-                "vs_copy": t / min(t_copy),
-                "numpy_over_mcwarp": (min(t_np) / t) if t_np else None,
-            })
+    for (variant, isa, t), s in stats.items():
+        rows.append(dict(case=case["name"], kind=case["kind"], stem=case["stem"], dtype=case["dtype"],
+                         n=n, variant=variant, isa=isa, threads=t, status=status, **s))
+    return rows, meta
+
+
+def pointset_cases():
+    """(name, mcwarp callable, scipy callable or None, n, d): from
+    mcwarp._bench_points when present, else the four families against scipy.stats.qmc."""
+    try:
+        from . import _bench_points
+        return list(_bench_points.pointset_cases())
+    except ImportError:
+        pass
+    from scipy.stats import qmc
+    seed_kw = "rng" if "rng" in inspect.signature(qmc.Sobol).parameters else "seed"
+    cases = []
+    for n, d in ((2**16, 2), (2**20, 2), (2**16, 8)):
+        m = int(round(math.log2(n)))
+        cases.append((f"sobol n=2^{m} d={d}", lambda n=n, d=d: mcwarp.sobol(n, d, rng=1),
+                      lambda n=n, d=d: qmc.Sobol(d, scramble=True, **{seed_kw: 1}).random(n), n, d))
+        cases.append((f"halton n=2^{m} d={d}", lambda n=n, d=d: mcwarp.halton(n, d, rng=1),
+                      lambda n=n, d=d: qmc.Halton(d, scramble=True, **{seed_kw: 1}).random(n), n, d))
+        cases.append((f"latin_hypercube n=2^{m} d={d}", lambda n=n, d=d: mcwarp.latin_hypercube(n, d, rng=1),
+                      lambda n=n, d=d: qmc.LatinHypercube(d, **{seed_kw: 1}).random(n), n, d))
+    for n in (2**16, 2**20):
+        m = int(round(math.log2(n)))
+        # scipy's stratified sample of [0, 1) is the 1-D Latin hypercube
+        cases.append((f"stratified_1d n=2^{m} d=1", lambda n=n: mcwarp.stratified_1d(n, rng=1),
+                      lambda n=n: qmc.LatinHypercube(1, **{seed_kw: 1}).random(n), n, 1))
+    return cases
+
+
+def measure_pointsets(repeats, target, small=False):
+    rows = []
+    for name, ours, theirs, n, d in pointset_cases():
+        if small and n > 2**16:
+            continue
+        timers = {"mcwarp": lambda k, f=ours: _py_loop(f)(k)}
+        if theirs is not None:
+            timers["scipy"] = lambda k, f=theirs: _py_loop(f)(k)
+        st = time_interleaved(timers, n, repeats, target)
+        row = {"case": name, "n": n, "d": d,
+               "mcwarp_ms": st["mcwarp"]["ns_median"] * n * 1e-6,
+               "mcwarp_ms_min": st["mcwarp"]["ns_min"] * n * 1e-6,
+               "mcwarp_ms_max": st["mcwarp"]["ns_max"] * n * 1e-6}
+        if "scipy" in st:
+            row.update(scipy_ms=st["scipy"]["ns_median"] * n * 1e-6,
+                       scipy_ms_min=st["scipy"]["ns_min"] * n * 1e-6,
+                       scipy_ms_max=st["scipy"]["ns_max"] * n * 1e-6)
+            row["mcwarp_over_scipy"] = row["mcwarp_ms"] / row["scipy_ms"]
+        rows.append(row)
     return rows
 
 
-def format_table(rows):
-    lines = [f"{'warp':<36} {'dtype':<8} {'ns/point':>9} {'time/copy':>10} {'numpy/mcwarp':>13}"]
-    for r in rows:
-        npr = f"{r['numpy_over_mcwarp']:.1f}x" if r["numpy_over_mcwarp"] else "-"
-        lines.append(f"{r['warp']:<36} {r['dtype']:<8} {r['ns_per_point']:>9.2f} "
-                     f"{r['vs_copy']:>10.1f} {npr:>13}")
-    return "\n".join(lines)
+def machine_info(argv):
+    info = {"date": datetime.datetime.now().astimezone().isoformat(timespec="seconds"),
+            "command": "python -m mcwarp.bench " + " ".join(argv),
+            "python": platform.python_version(), "numpy": np.__version__,
+            "mcwarp": mcwarp.__version__, "cpu_count": os.cpu_count(), "platform": platform.platform()}
+    try:
+        import scipy
+        info["scipy"] = scipy.__version__
+    except ImportError:
+        info["scipy"] = None
+    try:
+        with open("/proc/cpuinfo") as f:
+            text = f.read()
+        model = re.search(r"^model name\s*:\s*(.*)$", text, re.M)
+        flags = re.search(r"^flags\s*:\s*(.*)$", text, re.M)
+        info["cpu"] = model.group(1).strip() if model else platform.processor()
+        have = set(flags.group(1).split()) if flags else set()
+        info["cpu_flags"] = sorted(have & {"sse2", "sse4_2", "avx", "avx2", "fma", "avx512f",
+                                           "avx512dq", "avx512bw", "avx512vl"})
+    except OSError:
+        info["cpu"] = platform.processor()
+    try:
+        cc = os.environ.get("CC", "cc")
+        info["compiler"] = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout.splitlines()[0]
+    except (OSError, IndexError):
+        info["compiler"] = None
+    try:
+        info["git_commit"] = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=_bench_driver.ROOT,
+                                            capture_output=True, text=True).stdout.strip() or None
+    except OSError:
+        info["git_commit"] = None
+    info["flags"] = {
+        "library": "-O3 -ffp-contract=off -fno-math-errno -fno-trapping-math",
+        "inline_o2": "-std=gnu99 -O2", "inline_native": "-std=gnu99 -O3 -march=native",
+        "inline_proj": "-std=c99 -O3 -ffp-contract=off -fno-math-errno -fno-trapping-math",
+    }
+    info["mcwarp_isa"] = mcwarp.isa() if hasattr(mcwarp, "isa") else None
+    return info
+
+
+def transcendental_calls():
+    """{"inline"|"naive": {"<C name>|<f32|f64>": sorted libm calls other than sqrt}} of each
+    inline and naive loop of the -O2 build (objdump -dr of build/bench/loops_o2.o): which
+    warps call a transcendental function, as a renderer compiles them."""
+    obj = os.path.join(_bench_driver.ROOT, "build", "bench", "loops_o2.o")
+    try:
+        text = subprocess.run(["objdump", "-dr", "--no-show-raw-insn", obj], capture_output=True,
+                              text=True, check=True).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return None
+    calls = {"inline": {}, "naive": {}}
+    current = None
+    harmless = {"sqrt", "sqrtf", "fabs", "fabsf", "copysign", "copysignf", "fma", "fmaf"}
+    for line in text.splitlines():
+        m = re.match(r"^[0-9a-f]+ <(inl|nv)_(\w+)_(f32|f64)>:", line)
+        if m:
+            current = calls["inline" if m.group(1) == "inl" else "naive"].setdefault(
+                f"{m.group(2)}|{m.group(3)}", set())
+            continue
+        if re.match(r"^[0-9a-f]+ <", line):
+            current = None
+            continue
+        if current is not None:
+            r = re.search(r"R_X86_64_(?:PLT32|PC32|GOTPCREL\w*)\s+(\w+)", line)
+            if r and not r.group(1).startswith(("inl_", "mcw", "nv_", ".")) and r.group(1) not in harmless:
+                current.add(r.group(1))
+    return {kind: {k: sorted(v) for k, v in d.items()} for kind, d in calls.items()}
+
+
+def run(ns=QUICK_NS, *, full=False, repeats=5, target_ms=2.0, only=None, threads=None, pointsets=True,
+        progress=None, isa_levels=True, check_bits=True):
+    """All rows of a run (without writing anything): {"rows", "pointsets", "meta",
+    "cases", "isa_levels", "threads"}."""
+    driver = _bench_driver.Driver()
+    threads = os.cpu_count() if threads is None else threads
+    if threads > 1:
+        driver.set_threads(threads)
+    levels = driver.isa_levels()
+    best = driver.isa_get()
+    levels = sorted(levels, key=lambda lv: (lv[0] == best, lv[0]))  # the default level last
+    if not isa_levels:
+        levels = [lv for lv in levels if lv[0] == best]
+    work = list(plan(driver, ns, full, only))
+    rows, meta = [], {}
+    t0 = time.time()
+    for i, (case, n) in enumerate(work):
+        r, m = measure_case(driver, case, n, repeats=repeats, target=target_ms * 1e-3, full=full,
+                            threads=threads, levels=levels, check_bits=check_bits and n <= 100_000)
+        rows += r
+        if m:
+            meta.setdefault(f"{case['name']}|{case['dtype']}", {}).update(m)
+        if progress:
+            progress(i + 1, len(work), case, n, time.time() - t0)
+    points = measure_pointsets(max(3, repeats), target_ms * 1e-3, small=not full and only is not None) \
+        if pointsets else []
+    return {"rows": rows, "pointsets": points, "meta": meta,
+            "cases": [{k: c[k] for k in ("name", "kind", "stem", "dtype", "dim_in", "dim_out", "naive")}
+                      for c in driver.cases],
+            "isa_levels": [name for _, name in levels], "isa_default": driver.lib.mcwb_isa_name(best).decode(),
+            "threads": threads, "transcendental": transcendental_calls()}
 
 
 def main(argv=None):
+    argv = sys.argv[1:] if argv is None else argv
     parser = argparse.ArgumentParser(prog="python -m mcwarp.bench", description=__doc__.split("\n\n")[0])
-    parser.add_argument("--log2", type=int, default=20, help="N = 2^log2 points (default 20)")
-    parser.add_argument("--repeats", type=int, default=15)
+    mode = parser.add_mutually_exclusive_group()
+    mode.add_argument("--quick", action="store_true", help="(default) every case at N <= 1e5, targets to 1e7")
+    mode.add_argument("--full", action="store_true", help="every case at every N")
+    parser.add_argument("--ns", type=lambda s: [int(float(v)) for v in s.split(",")],
+                        help="comma-separated N values (default 1,1e3,1e5,1e6,1e7)")
+    parser.add_argument("--only", help="regular expression: only the cases whose C name matches")
+    parser.add_argument("--repeats", type=int, default=None, help="repeats per row (default 5 quick, 9 full)")
+    parser.add_argument("--target-ms", type=float, default=None, help="time of one timed sample (default 2 ms / 5 ms)")
+    parser.add_argument("--threads", type=int, default=None, help="'all threads' (default os.cpu_count())")
+    parser.add_argument("--no-pointsets", action="store_true")
+    parser.add_argument("--out", default=RESULTS, help="results JSON (default bench/results.json)")
+    parser.add_argument("--docs", default=os.path.join(_bench_driver.ROOT, "docs", "performance.md"),
+                        help="the markdown written (docs/performance.md; '' for none)")
+    parser.add_argument("--docs-only", action="store_true", help="regenerate the docs from --out, measure nothing")
     args = parser.parse_args(argv)
-    rows = run(args.log2, args.repeats)
-    print(f"mcwarp {mcwarp.__version__} forward maps, N = 2^{args.log2}; "
-          "time/copy: ratio to numpy.copyto of the output (memory bound); "
-          "numpy/mcwarp: speed-up over a numpy version")
-    print(format_table(rows))
+    from . import _bench_docs
+    peers = os.path.join(os.path.dirname(os.path.abspath(args.out)), "peers.json")
+    if args.docs_only:
+        with open(args.out) as f:
+            res = json.load(f)
+        if os.path.exists(peers):  # the latest `make bench-peers` run
+            with open(peers) as f:
+                res["peers"] = json.load(f)
+        _bench_docs.write(res, args.docs)
+        print(f"wrote {args.docs}")
+        return 0
+    ns = args.ns or (FULL_NS if args.full else QUICK_NS)
+    repeats = args.repeats or (9 if args.full else 5)
+    target = args.target_ms or (5.0 if args.full else 2.0)
+
+    def progress(i, total, case, n, elapsed):
+        if sys.stderr.isatty() or i == total or i % 25 == 0:
+            print(f"\r[{i}/{total}] {case['name']} {case['dtype']} N={n}  {elapsed:.0f} s", end="",
+                  file=sys.stderr, flush=True)
+    try:
+        res = run(ns, full=args.full, repeats=repeats, target_ms=target, only=args.only, threads=args.threads,
+                  pointsets=not args.no_pointsets, progress=progress)
+    except _bench_driver.DriverMissing as e:
+        print(f"mcwarp.bench: {e}", file=sys.stderr)
+        return 2
+    print(file=sys.stderr)
+    res["machine"] = machine_info(argv)
+    res["mode"] = "full" if args.full else "quick"
+    if os.path.exists(peers):
+        with open(peers) as f:
+            res["peers"] = json.load(f)
+    os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
+    with open(args.out, "w") as f:
+        json.dump(res, f, indent=1)
+    print(f"wrote {args.out}")
+    if args.docs:
+        _bench_docs.write(res, args.docs)
+        print(f"wrote {args.docs}")
+    print(_bench_docs.summary(res))
     return 0
 
 
