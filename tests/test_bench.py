@@ -137,8 +137,8 @@ def test_docs_and_verdicts(tiny, tmp_path):
     t = _bench_docs.Table(res)
     key = ("square_to_uniform_disk", "float32", 10**7)
     for ratio, verdict in ((0.99, True), (1.01, False)):
-        t.by[key + ("batch", t.default_isa, 1)] = {"ns_median": ratio}
-        t.by[key + ("copy_ref", "", 1)] = {"ns_median": 1.0}
+        t.by[key + ("batch", t.default_isa, 1)] = {"ns_min": ratio, "ns_median": ratio}
+        t.by[key + ("copy_ref", "", 1)] = {"ns_min": 1.0, "ns_median": 1.0}
         row = next(r for r in _bench_docs.target_rows(t) if r[0] == "square_to_uniform_disk")
         assert row[6] is verdict
 

@@ -27,6 +27,7 @@ class Table:
         self.cases = res.get("cases", [])
         self.default_isa = res.get("isa_default", "")
         self.threads = res.get("threads", 1)
+        self.stat = "ns_" + res.get("stat", "min")  # the statistic ratios and verdicts use
 
     def get(self, case, dtype, n, variant, threads=1, isa=None):
         if variant == "batch" and isa is None:
@@ -35,7 +36,7 @@ class Table:
 
     def ns(self, *a, **k):
         r = self.get(*a, **k)
-        return None if r is None else r["ns_median"]
+        return None if r is None else r[self.stat]
 
     def ratio(self, num, den, case, dtype, n, threads=1):
         a, b = self.ns(case, dtype, n, num, threads), self.ns(case, dtype, n, den, threads)
@@ -151,8 +152,8 @@ def python_n1_rows(t):
             continue
         has_params = _has_params(t, c["name"])
         limit = 1500.0 if has_params else 1000.0
-        out.append((c["name"], c["dtype"], r["ns_median"], t.ns(c["name"], c["dtype"], 1, "python"),
-                    t.ns(c["name"], c["dtype"], 1, "batch"), limit, r["ns_median"] <= limit))
+        out.append((c["name"], c["dtype"], r[t.stat], t.ns(c["name"], c["dtype"], 1, "python"),
+                    t.ns(c["name"], c["dtype"], 1, "batch"), limit, r[t.stat] <= limit))
     return out
 
 
@@ -181,7 +182,11 @@ def peer_rows(res):
     if not peers:
         return None
     out = []
+    use_min = res.get("stat", "min") == "min"
     for r in peers.get("rows", []):
+        if use_min and "mcwarp_min" in r:
+            r = dict(r, mcwarp_ns=r["mcwarp_min"], peer_ns=r["peer_min"], peer_ns_numpy=r["peer_numpy_min"],
+                     copy_ns=r["copy_min"])
         ours, theirs = r.get("mcwarp_ns"), r.get("peer_ns")
         ratio = None if ours is None or theirs is None else ours / theirs
         if r.get("peer_constant"):  # the peer returned a literal: nothing to compare
@@ -191,6 +196,12 @@ def peer_rows(res):
         out.append((r["mcwarp"], r["peer"], ours, theirs, r.get("peer_ns_numpy"), r.get("copy_ns"), ratio,
                     None if ratio is None else ratio <= 1.0))
     return out
+
+
+def _pts_ratio(p, stat):
+    key = "_min" if stat == "ns_min" else ""
+    a, b = p.get("mcwarp_ms" + key), p.get("scipy_ms" + key)
+    return None if a is None or not b else a / b
 
 
 def _group(rows, idx_ok):
@@ -222,8 +233,11 @@ def write(res, path, png=True):
              f"(commit {m.get('git_commit', '?')}); {m.get('date', '?')}; mode `{res.get('mode', '?')}`. "
              f"ISA levels measured: {', '.join(res.get('isa_levels', [])) or '-'} (default "
              f"`{res.get('isa_default', '?')}`); all threads = {res.get('threads', '?')}.", "",
-             "All times are ns per point (median of the interleaved repeats; spread = min-max). "
-             "Ratios are of medians measured in the same run. `copy_ref` is a memcpy of 5 reals a "
+             "All times are ns per point, the " + ("minimum" if t.stat == "ns_min" else "median") +
+             " over the interleaved repeats (the machine is shared: the minimum is the run least "
+             "disturbed by other jobs; `spread` columns give min-max, bench/results.json also has the "
+             "median and quartiles of every row). Ratios and verdicts use the same statistic, of "
+             "variants measured in the same run, interleaved. `copy_ref` is a memcpy of 5 reals a "
              "point (20 B in float32, 40 B in float64), the bound the targets are stated against; "
              "`copy` streams the bytes the case itself reads and writes. `naive` is the textbook "
              "formula over libm (bench/naive.h), `inline` the header function in a plain loop; "
@@ -233,9 +247,8 @@ def write(res, path, png=True):
     # Done-when summary
     tr, f64, nv, inl = target_rows(t), f64_rows(t), naive_rows(t), inline_rows(t)
     pn1, pbig, pr = python_n1_rows(t), python_big_rows(t), peer_rows(res)
-    pts = res.get("pointsets", [])
-    pts_ok = _group([(p["case"], p.get("mcwarp_over_scipy"),
-                      None if p.get("mcwarp_over_scipy") is None else p["mcwarp_over_scipy"] <= 1.0)
+    pts = [dict(p, ratio=_pts_ratio(p, t.stat)) for p in res.get("pointsets", [])]
+    pts_ok = _group([(p["case"], p["ratio"], None if p["ratio"] is None else p["ratio"] <= 1.0)
                      for p in pts], 2)
 
     def part(rows, kinds, limit_stems):
@@ -265,7 +278,7 @@ def write(res, path, png=True):
                   ("inline forward maps at -O2 and -O3 -march=native: <= naive, <= 1.5x kernel (N=1e5)",
                    _verdict(inl_ok), f"{sum(1 for r in inl if r[-1] == '**FAIL**')} of {len(inl)} fail"),
                   ("point sets at least as fast as scipy.stats.qmc (same n, d)", _verdict(pts_ok),
-                   _worst([(p["case"], p.get("mcwarp_over_scipy")) for p in pts], 1)),
+                   _worst([(p["case"], p["ratio"]) for p in pts], 1)),
                   ("Python N=1: whole call < 1.0 us (no parameters) / < 1.5 us (parameters)",
                    _verdict(_group(pn1, 6)), _worst(pn1, 2)),
                   ("Python N=1e6: within 1.05x of the C kernel", _verdict(_group(pbig, 5)), _worst(pbig, 4)),
@@ -334,8 +347,7 @@ def write(res, path, png=True):
                      [(p["case"], p["mcwarp_ms"], f"{_f(p['mcwarp_ms_min'])}-{_f(p['mcwarp_ms_max'])}",
                        p.get("scipy_ms"),
                        f"{_f(p.get('scipy_ms_min'))}-{_f(p.get('scipy_ms_max'))}" if "scipy_ms" in p else "-",
-                       p.get("mcwarp_over_scipy"),
-                       _verdict(None if p.get("mcwarp_over_scipy") is None else p["mcwarp_over_scipy"] <= 1.0))
+                       p["ratio"], _verdict(None if p["ratio"] is None else p["ratio"] <= 1.0))
                       for p in pts]) if pts else "Not measured in this run.", ""]
 
     # thread scaling
@@ -406,7 +418,7 @@ def _all_rows(t, n):
         r = t.get(name, dtype, n, "batch")
         if r is None:
             continue
-        k = r["ns_median"]
+        k = r[t.stat]
 
         def over(v, base=k):
             x = t.ns(name, dtype, n, v)

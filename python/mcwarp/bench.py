@@ -67,7 +67,9 @@ def is_target(case):
 def _calibrate(timer, target):
     """Repetitions per timed sample so that a sample takes about `target` seconds."""
     k = 1
-    timer(1)  # warm-up: page faults, caches, lazy binding
+    t = timer(1)  # warm-up: page faults, caches, lazy binding
+    if t >= target:
+        return 1
     while True:
         t = timer(k)
         if t >= target / 10 or k >= 10**7:
@@ -144,6 +146,38 @@ def plan(driver, ns, full, only):
             yield case, n
 
 
+_NP_BUFFERS = {}
+
+
+def _np_buffers(size, dtype):
+    """A source (filled) and a destination array for numpy.copyto, kept between cases."""
+    key = (size, np.dtype(dtype).name)
+    if key not in _NP_BUFFERS:
+        if len(_NP_BUFFERS) > 8:
+            _NP_BUFFERS.clear()
+        _NP_BUFFERS[key] = (np.full(size, 0.5, dtype), np.zeros(size, dtype))
+    return _NP_BUFFERS[key]
+
+
+def variants_for(n, full, threads, nlevels):
+    """Which variants a (case, N) runs: everything in --full; in --quick the in-cache
+    comparisons up to N = 1e5, the Python call against the kernel at 1e6, and the kernel
+    against the memory bound (and the threads) at 1e7."""
+    every = full or n <= 100_000
+    v = {"levels": nlevels if every else 1,
+         "batch_threads": threads > 1 and n >= (1000 if full else 100_000),
+         "copy_threads": threads > 1 and (n >= 1000 if full else n == 100_000),
+         "loops": every,
+         "copy": full or n <= 1_000_000,
+         "copy_ref": True,
+         "python": full or n <= 1_000_000,
+         "python_alloc": n <= 1000,
+         "python_threads": threads > 1 and n >= 100_000 and (full or n <= 1_000_000),
+         "numpy": n > 1 and every,
+         "np_copy": n > 1 and every}
+    return v
+
+
 def measure_case(driver, case, n, *, repeats, target, full, threads, levels, check_bits):
     """The rows of one case at one N, all variants interleaved."""
     status = driver.prepare(case, n)
@@ -153,41 +187,41 @@ def measure_case(driver, case, n, *, repeats, target, full, threads, levels, che
     dtype = np.float32 if case["prec"] == 32 else np.float64
     out_shape = (n,) if case["dim_out"] == 1 else (n, case["dim_out"])
     out = np.empty(out_shape, dtype=dtype)
+    want = variants_for(n, full, threads, len(levels))
     timers, meta = {}, {}
     best = driver.isa_get()
-    in_cache = n <= 100_000
-    for level, name in levels:
+    for level, name in levels[len(levels) - want["levels"]:]:  # the default level is last
         def c_batch(k, level=level):
             driver.isa_set(level)
             return driver.time("batch", 1, k)
         timers[("batch", name, 1)] = c_batch
-    big = n >= 100_000
-    if threads > 1 and (full or big):
-        for v in ("batch", "copy"):
+    for v in ("batch", "copy"):
+        if want[v + "_threads"]:
             def c_thr(k, v=v):
                 driver.isa_set(best)
                 return driver.time(v, threads, k)
             timers[(v, levels[-1][1] if v == "batch" else "", threads)] = c_thr
-    if full or in_cache:
+    if want["loops"]:
         for v in ("inline_o2", "inline_native", "inline_proj",
                   "naive_o2", "naive_native", "naive_proj"):
             if driver.has(case, v):
                 timers[(v, "", 1)] = lambda k, v=v: driver.time(v, 1, k)
     for v in ("copy", "copy_ref"):
-        timers[(v, "", 1)] = lambda k, v=v: driver.time(v, 1, k)
-    timers[("python", "", 1)] = _py_loop(fn, x, *params, out=out)
-    if n <= 1000:
+        if want[v]:
+            timers[(v, "", 1)] = lambda k, v=v: driver.time(v, 1, k)
+    if want["python"]:
+        timers[("python", "", 1)] = _py_loop(fn, x, *params, out=out)
+    if want["python_alloc"]:
         timers[("python_alloc", "", 1)] = _py_loop(fn, x, *params)
-    if threads > 1 and big and _has_threads(fn):
+    if want["python_threads"] and _has_threads(fn):
         timers[("python_threads", "", threads)] = _py_loop(fn, x, *params, out=out, threads=threads)
     ref = NUMPY.get(case["name"])
-    if ref is not None and n > 1:
+    if ref is not None and want["numpy"]:
         timers[("numpy", "", 1)] = _py_loop(ref, x, *params)
-    if n > 1:
-        own = n * (case["dim_in"] + case["dim_out"])
-        src, dst = np.full(own, 0.5, dtype), np.empty(own, dtype)
-        src5, dst5 = np.full(5 * n, 0.5, dtype), np.empty(5 * n, dtype)
+    if want["np_copy"]:
+        src, dst = _np_buffers(n * (case["dim_in"] + case["dim_out"]), dtype)
         timers[("np_copy", "", 1)] = _py_loop(np.copyto, dst, src)
+        src5, dst5 = _np_buffers(5 * n, dtype)
         timers[("np_copy_ref", "", 1)] = _py_loop(np.copyto, dst5, src5)
     stats = time_interleaved(timers, n, repeats if n < 10_000_000 else max(3, repeats // 2), target)
     driver.isa_set(best)
@@ -365,9 +399,11 @@ def main(argv=None):
                         help="comma-separated N values (default 1,1e3,1e5,1e6,1e7)")
     parser.add_argument("--only", help="regular expression: only the cases whose C name matches")
     parser.add_argument("--repeats", type=int, default=None, help="repeats per row (default 5 quick, 9 full)")
-    parser.add_argument("--target-ms", type=float, default=None, help="time of one timed sample (default 2 ms / 5 ms)")
+    parser.add_argument("--target-ms", type=float, default=None, help="time of one timed sample (default 0.5 ms quick, 2 ms full)")
     parser.add_argument("--threads", type=int, default=None, help="'all threads' (default os.cpu_count())")
     parser.add_argument("--no-pointsets", action="store_true")
+    parser.add_argument("--stat", choices=("min", "median"), default="min",
+                        help="the statistic of the repeats that ratios and verdicts use (default min)")
     parser.add_argument("--out", default=RESULTS, help="results JSON (default bench/results.json)")
     parser.add_argument("--docs", default=os.path.join(_bench_driver.ROOT, "docs", "performance.md"),
                         help="the markdown written (docs/performance.md; '' for none)")
@@ -381,12 +417,13 @@ def main(argv=None):
         if os.path.exists(peers):  # the latest `make bench-peers` run
             with open(peers) as f:
                 res["peers"] = json.load(f)
+        res["stat"] = args.stat
         _bench_docs.write(res, args.docs)
         print(f"wrote {args.docs}")
         return 0
     ns = args.ns or (FULL_NS if args.full else QUICK_NS)
     repeats = args.repeats or (9 if args.full else 5)
-    target = args.target_ms or (5.0 if args.full else 2.0)
+    target = args.target_ms or (2.0 if args.full else 0.5)
 
     def progress(i, total, case, n, elapsed):
         if sys.stderr.isatty() or i == total or i % 25 == 0:
@@ -401,6 +438,7 @@ def main(argv=None):
     print(file=sys.stderr)
     res["machine"] = machine_info(argv)
     res["mode"] = "full" if args.full else "quick"
+    res["stat"] = args.stat
     if os.path.exists(peers):
         with open(peers) as f:
             res["peers"] = json.load(f)
