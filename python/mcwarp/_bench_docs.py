@@ -284,7 +284,7 @@ def write(res, path, png=True):
                   ("Python N=1e6: within 1.05x of the C kernel", _verdict(_group(pbig, 5)), _worst(pbig, 4)),
                   ("make bench-peers: mcwarp <= the JIT peer on each shared warp (N=1e7, 1 thread)",
                    _verdict(None if pr is None else _group(pr, 7)),
-                   "peer not run" if pr is None else _worst(pr, 6)),
+                   "peer not run" if pr is None else _worst([r for r in pr if r[7] is not None], 6)),
               ]), "",
               "Bit identity across dispatch levels and thread counts is a test (`make test`), "
               "not a benchmark line. The rows below give every number behind each verdict.", ""]
@@ -386,7 +386,10 @@ def write(res, path, png=True):
                   "already in Dr.Jit arrays and its result evaluated (`dr.eval` + `dr.sync_thread`); "
                   "`peer+numpy` adds the transfer from and back to numpy.", "",
                   _table(["mcwarp", "peer", "mcwarp ns", "peer ns", "peer+numpy ns", "20 B copy ns",
-                          "mcwarp / peer", "verdict (<= 1)"], [r[:7] + (_verdict(r[7]),) for r in pr]), ""]
+                          "mcwarp / peer", "mcwarp / (peer+numpy)", "verdict (<= 1)"],
+                         [r[:7] + (None if not r[4] or r[2] is None else r[2] / r[4],
+                                   "n/a (constant)" if r[1].endswith("(constant)") else _verdict(r[7]))
+                          for r in pr]), ""]
         if p.get("notes"):
             lines += [p["notes"], ""]
 
