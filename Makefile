@@ -97,7 +97,7 @@ clean:
 # of bench/loops.c compiled three ways: as a renderer would (-O2; -O3 -march=native; both
 # GNU C, without -fno-math-errno) and with the project's flags.
 BENCH := $(BUILD)/bench
-BENCH_ISA := $(if $(shell grep -l mcw_isa_set csrc/mcwarp/*.h 2>/dev/null),-DMCWB_HAVE_ISA=1)
+BENCH_ISA := $(if $(shell grep -rl mcw_isa_set csrc/mcwarp 2>/dev/null),-DMCWB_HAVE_ISA=1)
 BENCH_WARN := -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror
 BENCH_LOOP_FLAGS_o2 := -std=gnu99 -O2
 BENCH_LOOP_FLAGS_native := -std=gnu99 -O3 -march=native

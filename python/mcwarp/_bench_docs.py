@@ -300,20 +300,37 @@ def write(res, path, png=True):
     # per ISA level
     levels = res.get("isa_levels", [])
     if levels:
-        hdr = ["case", "dtype"] + [f"{lv} ns" for lv in levels] + [f"{lv} / copy" for lv in levels]
-        rows = []
-        for stem in TARGETS:
-            for kind in KINDS:
-                for name in t.case_names(stem, kind):
-                    for dtype in ("float32", "float64"):
-                        vals = [t.ns(name, dtype, 10**7, "batch", isa=lv) for lv in levels]
-                        if all(v is None for v in vals):
-                            continue
-                        ref = t.ns(name, dtype, 10**7, "copy_ref")
-                        rows.append([name, dtype] + vals + [None if v is None or not ref else v / ref for v in vals])
-        lines += ["## Per dispatch level (N = 1e7, one thread)", "",
-                  f"Each level forced in the same run (`mcw_isa_set`); command `{cmd}`.", "",
-                  _table(hdr, rows) if rows else "No N = 1e7 rows in this run.", ""]
+        lines += ["## Per dispatch level", ""]
+        for n, what in ((10**7, "N = 1e7 (memory-bound targets)"), (100_000, "N = 1e5 (in cache)")):
+            hdr = ["case", "dtype"] + [f"{lv} ns" for lv in levels] + [f"{lv} / copy" for lv in levels]
+            rows = []
+            for stem in TARGETS:
+                for kind in KINDS:
+                    for name in t.case_names(stem, kind):
+                        for dtype in ("float32", "float64"):
+                            vals = [t.ns(name, dtype, n, "batch", isa=lv) for lv in levels]
+                            if sum(v is not None for v in vals) < 2:
+                                continue
+                            ref = t.ns(name, dtype, n, "copy_ref")
+                            rows.append([name, dtype] + vals +
+                                        [None if v is None or not ref else v / ref for v in vals])
+            if rows:
+                lines += [f"### {what}, one thread", "",
+                          f"Each level forced in the same run (`mcw_isa_set`), interleaved; command `{cmd}`.", "",
+                          _table(hdr, rows), ""]
+        # every case in cache: how much each level gains over the portable one
+        gains = defaultdict(list)
+        for c in t.cases:
+            base = t.ns(c["name"], c["dtype"], 100_000, "batch", isa=levels[0])
+            for lv in levels[1:]:
+                v = t.ns(c["name"], c["dtype"], 100_000, "batch", isa=lv)
+                if base and v:
+                    gains[(lv, c["dtype"])].append(base / v)
+        if gains:
+            lines += [f"### Every case at N = 1e5: speed-up over `{levels[0]}`", "",
+                      _table(["level", "dtype", "cases", "geometric mean", "min", "max"],
+                             [(lv, dt, len(g), math.exp(sum(map(math.log, g)) / len(g)), min(g), max(g))
+                              for (lv, dt), g in sorted(gains.items())]), ""]
 
     # in-cache naive/kernel
     lines += ["## In cache (N = 1e5): naive libm loop / kernel, for the warps whose inline form calls a "
