@@ -10,6 +10,8 @@ import math
 import os
 from collections import defaultdict
 
+import numpy as np
+
 from .bench import TARGETS, TARGETS_FAST, TARGETS_LOBE
 
 KINDS = ("forward", "pdf", "inverse")
@@ -51,6 +53,8 @@ def _f(x, digits=2):
         return "-"
     if isinstance(x, str):
         return x
+    if isinstance(x, (int, np.integer)) and not isinstance(x, bool):
+        return str(x)
     if x != 0 and (abs(x) >= 1000 or abs(x) < 0.01):
         return f"{x:.3g}"
     return f"{x:.{digits}f}"

@@ -223,7 +223,14 @@ def measure_case(driver, case, n, *, repeats, target, full, threads, levels, che
         timers[("np_copy", "", 1)] = _py_loop(np.copyto, dst, src)
         src5, dst5 = _np_buffers(5 * n, dtype)
         timers[("np_copy_ref", "", 1)] = _py_loop(np.copyto, dst5, src5)
-    stats = time_interleaved(timers, n, repeats if n < 10_000_000 else max(3, repeats // 2), target)
+    # N = 1e6 decides the Python-vs-kernel line (a 5 % effect): more and longer samples there
+    if n >= 10_000_000:
+        reps, tgt = max(3, repeats // 2), target
+    elif n >= 1_000_000:
+        reps, tgt = max(9, repeats), max(target, 5e-3)
+    else:
+        reps, tgt = repeats, target
+    stats = time_interleaved(timers, n, reps, tgt)
     driver.isa_set(best)
     if check_bits:
         # the Python call and the driver's batch kernel are the same code: same bits
