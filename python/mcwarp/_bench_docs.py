@@ -156,8 +156,9 @@ def python_n1_rows(t):
             continue
         has_params = _has_params(t, c["name"])
         limit = 1500.0 if has_params else 1000.0
-        out.append((c["name"], c["dtype"], r[t.stat], t.ns(c["name"], c["dtype"], 1, "python"),
-                    t.ns(c["name"], c["dtype"], 1, "batch"), limit, r[t.stat] <= limit))
+        with_out = t.ns(c["name"], c["dtype"], 1, "python")
+        out.append((c["name"], c["dtype"], r[t.stat] / 1000, None if with_out is None else with_out / 1000,
+                    t.ns(c["name"], c["dtype"], 1, "batch"), limit / 1000, r[t.stat] <= limit))
     return out
 
 
@@ -290,8 +291,15 @@ def write(res, path, png=True):
                    _verdict(None if pr is None else _group(pr, 7)),
                    "peer not run" if pr is None else _worst([r for r in pr if r[7] is not None], 6)),
               ]), "",
-              "Bit identity across dispatch levels and thread counts is a test (`make test`), "
-              "not a benchmark line. The rows below give every number behind each verdict.", ""]
+              "How the lines are read: \"Phong lobes, cone, cap\" are `square_to_phong_lobe`, "
+              "`square_to_uniform_cone`, `square_to_uniform_cap` and their `_axis` forms; \"their pdfs and "
+              "inverses\" are the pdfs (<= 1.5) and inverses (<= 2.5) of every warp of both forward lines; "
+              "the bound is the same-run memcpy of 20 B a point (40 B in float64) whatever the case's own "
+              "bytes. A warp \"calls a transcendental function\" when its inline loop or its textbook loop "
+              "calls libm beyond sqrt (read from the object code); one without a naive loop is listed, not "
+              "judged. The Python N = 1 line uses the whole call without `out=`. Bit identity across "
+              "dispatch levels and thread counts is a test (`make test`), not a benchmark line. The "
+              "sections below give every number behind each verdict.", ""]
 
     lines += ["## Memory-bound targets: f32, N = 1e7, one thread", "",
               f"Command: `{cmd}` (rows `batch`, `copy_ref`, N = 10000000, float32).", "",
@@ -342,6 +350,7 @@ def write(res, path, png=True):
               "Which cases call one is read from the -O2 object (`objdump -dr` of build/bench/loops_o2.o: "
               "calls into libm other than sqrt, from the inline loop or from the naive textbook loop). "
               "The naive loop here is built with the project's flags (`naive_proj`).", "",
+              f"Command: `{cmd}` (rows `batch`, `naive_proj`, N = 100000).", "",
               _table(["case", "dtype", "libm calls", "kernel ns", "naive ns", "naive / kernel", "verdict (>= 4)"],
                      nv), ""]
     if nv_missing:
@@ -350,20 +359,24 @@ def write(res, path, png=True):
     lines += ["## Inline header functions vs naive formula and kernel (forward maps, N = 1e5, one thread)", "",
               "inline / naive <= 1.0 and inline / kernel <= 1.5 at both renderer builds (a row without a "
               "naive loop is judged on the kernel ratio alone).", "",
+              f"Command: `{cmd}` (rows `batch`, `inline_o2`, `naive_o2`, `inline_native`, `naive_native`).", "",
               _table(["case", "dtype", "kernel ns", "-O2 ns", "-O2 inline/naive", "-O2 inline/kernel",
                       "native ns", "native inline/naive", "native inline/kernel", "verdict"], inl), ""]
 
     lines += ["## Python call", "",
               "N = 1: `python_alloc` is the whole call without `out=` (what a user writes), `python` with "
               "`out=`; the limit is 1.0 us without shape parameters, 1.5 us with.", "",
-              _table(["case", "dtype", "whole call ns", "with out= ns", "C kernel ns", "limit ns", "verdict"],
+              f"Command: `{cmd}` (rows `python_alloc`, `python`, `batch`, N = 1 and N = 1000000).", "",
+              _table(["case", "dtype", "whole call us", "with out= us", "C kernel ns", "limit us", "verdict"],
                      [r[:6] + (_verdict(r[6]),) for r in pn1]), "",
               "N = 1e6: the Python call with `out=` against the C kernel (same input, interleaved).", "",
               _table(["case", "dtype", "C kernel ns", "Python ns", "Python / kernel", "verdict (<= 1.05)"],
                      [r[:5] + (_verdict(r[5]),) for r in pbig]) if pbig else "No N = 1e6 rows in this run.", ""]
 
     lines += ["## Point sets vs scipy.stats.qmc", "",
-              "Whole calls (construction and scrambling included on both sides), milliseconds.", "",
+              "Whole calls (construction and scrambling included on both sides), milliseconds, "
+              "interleaved. Cases from mcwarp._bench_points when present.", "",
+              f"Command: `{cmd}` (`pointsets` in bench/results.json).", "",
               _table(["case", "mcwarp ms", "spread", "scipy ms", "spread", "mcwarp / scipy", "verdict (<= 1)"],
                      [(p["case"], p["mcwarp_ms"], f"{_f(p['mcwarp_ms_min'])}-{_f(p['mcwarp_ms_max'])}",
                        p.get("scipy_ms"),
@@ -389,7 +402,9 @@ def write(res, path, png=True):
                          None if not py1 or not pym else py1 / pym))
     lines += [f"## Thread scaling ({t.threads} threads vs one)", "",
               "C: the driver's pthread pool splits the batch into contiguous shares; Python: the wrapper's "
-              "`threads=` keyword where it has one.", "",
+              "`threads=` keyword where it has one. On this shared 2-core machine the second core is "
+              "often busy with other jobs: read the speed-ups as what a shared machine gives.", "",
+              f"Command: `{cmd}` (rows with `threads` > 1).", "",
               _table(["case", "dtype", "N", "1 thread ns", f"{t.threads} threads ns", "speed-up",
                       "copy speed-up", "Python threads= speed-up"], rows) if rows else "Not measured.", ""]
 
@@ -417,7 +432,7 @@ def write(res, path, png=True):
     # all cases at N = 1e5
     lines += ["## Every case, N = 1e5 (in cache), one thread", "",
               "kernel / copy against the case's own bytes; naive, numpy, Python and inline over the kernel; "
-              "inline over naive, both at -O2.", "",
+              "inline over naive, both at -O2.", "", f"Command: `{cmd}`.", "",
               _table(["case", "dtype", "kernel ns", "spread", "kernel/copy", "naive/kernel", "numpy/kernel",
                       "Python/kernel", "inline -O2/kernel", "inline/naive -O2"],
                      _all_rows(t, 100_000)), ""]
@@ -473,19 +488,21 @@ def plot(t, res, path):
                 label="mcwarp kernel / 20 B copy")
         ax.scatter([r[5] for r in rows], y, marker="|", s=200, color="k", label="target")
         peers = {r[0]: r for r in (peer_rows(res) or [])}
-        px = [(i, peers[r[0]][3] / r[3]) for i, r in enumerate(rows) if r[0] in peers and peers[r[0]][3] and r[3]]
+        px = [(i, peers[r[0]][3] / peers[r[0]][5]) for i, r in enumerate(rows)
+              if r[0] in peers and peers[r[0]][7] is not None and peers[r[0]][3] and peers[r[0]][5]]
         if px:
             ax.scatter([v for _, v in px], [i for i, _ in px], marker="D", color="tab:blue",
-                       label="JIT peer (Mitsuba 3 llvm) / copy")
+                       label="JIT peer (Mitsuba 3 llvm) / its run's copy")
         ax.set_yticks(y)
         ax.set_yticklabels(labels, fontsize=7)
         ax.invert_yaxis()
         ax.axvline(1.0, color="grey", lw=0.5)
-        ax.legend(loc="lower right", fontsize=8)
+        ax.set_xscale("log")
+        ax.legend(loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=3, fontsize=8, frameon=False)
     else:
         ax.text(0.5, 0.5, "no N = 1e7 rows in this run", ha="center", va="center")
     ax.set_xlabel("time / same-run memcpy of 20 B a point (float32, N = 1e7, one thread)")
-    ax.set_title("mcwarp batch kernels against the memory bound")
+    ax.set_title("mcwarp batch kernels against the memory bound", pad=24)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -494,7 +511,7 @@ def plot(t, res, path):
 def summary(res):
     t = Table(res)
     tr = [r for r in target_rows(t) if r[4] is not None]
-    lines = [f"{len(res.get('rows', []))} rows; docs/performance.md has the tables."]
+    lines = [f"{len(res.get('rows', []))} rows; the markdown has the tables."]
     if tr:
         lines.append("f32 N=1e7 kernel / 20 B copy: " + ", ".join(f"{r[0]} {r[4]:.2f}" for r in tr[:8]) + " ...")
     return "\n".join(lines)
