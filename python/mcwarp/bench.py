@@ -357,7 +357,7 @@ def transcendental_calls():
             current = None
             continue
         if current is not None:
-            r = re.search(r"R_X86_64_(?:PLT32|PC32|GOTPCREL\w*)\s+(\w+)", line)
+            r = re.search(r"R_(?:X86_64_(?:PLT32|PC32|GOTPCREL\w*)|AARCH64_(?:CALL26|JUMP26))\s+(\w+)", line)
             if r and not r.group(1).startswith(("inl_", "mcw", "nv_", ".")) and r.group(1) not in harmless:
                 current.add(r.group(1))
     return {kind: {k: sorted(v) for k, v in d.items()} for kind, d in calls.items()}
