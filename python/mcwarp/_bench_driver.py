@@ -28,7 +28,8 @@ def build(quiet=True):
     there is no Makefile (an installed package) or the build fails."""
     if not os.path.exists(os.path.join(ROOT, "Makefile")):
         raise DriverMissing("no Makefile beside the package: run `make bench` from a source checkout")
-    r = subprocess.run(["make", "-s", "bench-driver"], cwd=ROOT, capture_output=quiet, text=True)
+    r = subprocess.run(["make", "-s", f"-j{os.cpu_count() or 1}", "bench-driver"], cwd=ROOT,
+                       capture_output=quiet, text=True)
     if r.returncode != 0:
         raise DriverMissing(f"`make bench-driver` failed:\n{r.stdout}{r.stderr}")
 

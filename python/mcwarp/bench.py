@@ -240,8 +240,8 @@ def measure_case(driver, case, n, *, repeats, target, full, threads, levels, che
                                                        driver.output_array(case, n).view(np.uint8)))
     rows = []
     for (variant, isa, t), s in stats.items():
-        rows.append(dict(case=case["name"], kind=case["kind"], stem=case["stem"], dtype=case["dtype"],
-                         n=n, variant=variant, isa=isa, threads=t, status=status, **s))
+        rows.append(dict(case=case["name"], dtype=case["dtype"], n=n, variant=variant, isa=isa, threads=t,
+                         status=status, **s))
     return rows, meta
 
 
@@ -396,6 +396,20 @@ def run(ns=QUICK_NS, *, full=False, repeats=5, target_ms=2.0, only=None, threads
             "threads": threads, "transcendental": transcendental_calls()}
 
 
+def _round(v):
+    return float(f"{v:.5g}") if isinstance(v, float) else v
+
+
+def write_results(res, path):
+    """bench/results.json: one row a line (times to 5 significant digits), the rest indented."""
+    rows = res.get("rows", [])
+    head = {k: v for k, v in res.items() if k != "rows"}
+    text = json.dumps(head, indent=1)
+    body = ",\n".join(json.dumps({k: _round(v) for k, v in r.items()}) for r in rows)
+    with open(path, "w") as f:
+        f.write(text[:-2] + ',\n "rows": [\n' + body + "\n ]\n}\n")
+
+
 def main(argv=None):
     argv = sys.argv[1:] if argv is None else argv
     parser = argparse.ArgumentParser(prog="python -m mcwarp.bench", description=__doc__.split("\n\n")[0])
@@ -450,8 +464,7 @@ def main(argv=None):
         with open(peers) as f:
             res["peers"] = json.load(f)
     os.makedirs(os.path.dirname(os.path.abspath(args.out)), exist_ok=True)
-    with open(args.out, "w") as f:
-        json.dump(res, f, indent=1)
+    write_results(res, args.out)
     print(f"wrote {args.out}")
     if args.docs:
         _bench_docs.write(res, args.docs)
