@@ -490,6 +490,164 @@ static void MCW_FN(nv_square_to_uniform_triangle_3d)(size_t n, const void *in_, 
     }
 }
 
+/* ---- inverses and densities of the lobes (the same textbook formulas, solved for u) ---- */
+static void MCW_FN(nv_ggx_to_square)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T a2 = MCW_FN(nv_alpha) * MCW_FN(nv_alpha);
+    for (i = 0; i < n; ++i) {
+        const MCW_T *w = in + 3 * i;
+        MCW_T z2 = w[2] * w[2], t2 = (1 - z2) / z2;
+        out[2 * i] = t2 / (a2 + t2);
+        out[2 * i + 1] = MCW_FN(nv_azimuth)(w[0], w[1]);
+    }
+}
+static void MCW_FN(nv_ggx_lambda)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T a2 = MCW_FN(nv_alpha) * MCW_FN(nv_alpha);
+    for (i = 0; i < n; ++i) {
+        MCW_T z2 = in[3 * i + 2] * in[3 * i + 2], t2 = (1 - z2) / z2;
+        out[i] = (MCW_SQRT(1 + a2 * t2) - 1) / 2;
+    }
+}
+static void MCW_FN(nv_beckmann_to_square)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T a2 = MCW_FN(nv_alpha) * MCW_FN(nv_alpha);
+    for (i = 0; i < n; ++i) {
+        const MCW_T *w = in + 3 * i;
+        MCW_T z2 = w[2] * w[2], t2 = (1 - z2) / z2;
+        out[2 * i] = 1 - MCW_EXP(-t2 / a2);
+        out[2 * i + 1] = MCW_FN(nv_azimuth)(w[0], w[1]);
+    }
+}
+/* Walter et al. 2007, eq. 27 with erf, not its rational approximation. */
+static void MCW_FN(nv_beckmann_lambda)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T alpha = MCW_FN(nv_alpha);
+    for (i = 0; i < n; ++i) {
+        MCW_T z = MCW_FABS(in[3 * i + 2]), s = MCW_SQRT(NV_POS(1 - z * z)), a = z / (alpha * s);
+        out[i] = (MCW_ERF(a) - 1) / 2 + MCW_EXP(-a * a) / (2 * a * MCW_SQRT(NV_PI));
+    }
+}
+static void MCW_FN(nv_beckmann_g1)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T alpha = MCW_FN(nv_alpha);
+    for (i = 0; i < n; ++i) {
+        MCW_T z = MCW_FABS(in[3 * i + 2]), s = MCW_SQRT(NV_POS(1 - z * z)), a = z / (alpha * s);
+        out[i] = 1 / (1 + (MCW_ERF(a) - 1) / 2 + MCW_EXP(-a * a) / (2 * a * MCW_SQRT(NV_PI)));
+    }
+}
+static void MCW_FN(nv_blinn_phong_to_square)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T e = MCW_FN(nv_exponent) + 2;
+    for (i = 0; i < n; ++i) {
+        out[2 * i] = NV_POW(in[3 * i + 2], e);
+        out[2 * i + 1] = MCW_FN(nv_azimuth)(in[3 * i], in[3 * i + 1]);
+    }
+}
+static void MCW_FN(nv_blinn_phong_d)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T e = MCW_FN(nv_exponent), k = (e + 2) / (2 * NV_PI);
+    for (i = 0; i < n; ++i) {
+        MCW_T c = in[3 * i + 2];
+        out[i] = c > 0 ? k * NV_POW(c, e) : 0;
+    }
+}
+static void MCW_FN(nv_von_mises_fisher_to_square)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T k = MCW_FN(nv_kappa), e = MCW_EXP(-2 * k);
+    for (i = 0; i < n; ++i) {
+        const MCW_T *w = in + 3 * i;
+        out[2 * i] = (MCW_EXP(k * (w[2] - 1)) - e) / (1 - e);
+        out[2 * i + 1] = MCW_FN(nv_azimuth)(w[0], w[1]);
+    }
+}
+static void MCW_FN(nv_square_to_von_mises_fisher_axis)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T k = MCW_FN(nv_kappa), e = MCW_EXP(-2 * k);
+    MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
+    for (i = 0; i < n; ++i) {
+        MCW_T u = in[2 * i], c = 1 + MCW_LOG(u + (1 - u) * e) / k, s = MCW_SQRT(NV_POS(1 - c * c));
+        NV_STORE_DIR_FRAME(out + 3 * i, f, s, c, 2 * NV_PI * in[2 * i + 1]);
+    }
+}
+static void MCW_FN(nv_square_to_von_mises_fisher_axis_pdf)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T k = MCW_FN(nv_kappa), norm = k / (2 * NV_PI * (1 - MCW_EXP(-2 * k)));
+    MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
+    for (i = 0; i < n; ++i) out[i] = norm * MCW_EXP(k * (NV_DOT3(in + 3 * i, f.n) - 1));
+}
+static void MCW_FN(nv_von_mises_fisher_axis_to_square)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T k = MCW_FN(nv_kappa), e = MCW_EXP(-2 * k);
+    MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
+    for (i = 0; i < n; ++i) {
+        const MCW_T *w = in + 3 * i;
+        out[2 * i] = (MCW_EXP(k * (NV_DOT3(w, f.n) - 1)) - e) / (1 - e);
+        out[2 * i + 1] = MCW_FN(nv_azimuth)(NV_DOT3(w, f.t), NV_DOT3(w, f.b));
+    }
+}
+/* u from cos: sq = sqrt(1 + g^2 - 2 g cos) = (1 - g^2) / (1 + g - 2 g u). */
+static void MCW_FN(nv_henyey_greenstein_to_square)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T g = MCW_FN(nv_g);
+    for (i = 0; i < n; ++i) {
+        const MCW_T *w = in + 3 * i;
+        MCW_T sq = MCW_SQRT(1 + g * g - 2 * g * w[2]);
+        out[2 * i] = (1 + g - (1 - g * g) / sq) / (2 * g);
+        out[2 * i + 1] = MCW_FN(nv_azimuth)(w[0], w[1]);
+    }
+}
+static void MCW_FN(nv_square_to_henyey_greenstein_axis)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T g = MCW_FN(nv_g);
+    MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
+    for (i = 0; i < n; ++i) {
+        MCW_T sq = (1 - g * g) / (1 + g - 2 * g * in[2 * i]);
+        MCW_T c = (1 + g * g - sq * sq) / (2 * g), s = MCW_SQRT(NV_POS(1 - c * c));
+        NV_STORE_DIR_FRAME(out + 3 * i, f, s, c, 2 * NV_PI * in[2 * i + 1]);
+    }
+}
+static void MCW_FN(nv_square_to_henyey_greenstein_axis_pdf)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T g = MCW_FN(nv_g);
+    MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
+    for (i = 0; i < n; ++i) {
+        MCW_T d = 1 + g * g - 2 * g * NV_DOT3(in + 3 * i, f.n);
+        out[i] = (1 - g * g) / (4 * NV_PI * d * MCW_SQRT(d));
+    }
+}
+static void MCW_FN(nv_henyey_greenstein_axis_to_square)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T g = MCW_FN(nv_g);
+    MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
+    for (i = 0; i < n; ++i) {
+        const MCW_T *w = in + 3 * i;
+        MCW_T sq = MCW_SQRT(1 + g * g - 2 * g * NV_DOT3(w, f.n));
+        out[2 * i] = (1 + g - (1 - g * g) / sq) / (2 * g);
+        out[2 * i + 1] = MCW_FN(nv_azimuth)(NV_DOT3(w, f.t), NV_DOT3(w, f.b));
+    }
+}
+static void MCW_FN(nv_exponential_to_interval)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    MCW_T r = MCW_FN(nv_rate), m = 1 - MCW_EXP(-r * MCW_FN(nv_x_max));
+    for (i = 0; i < n; ++i) out[i] = (1 - MCW_EXP(-r * in[i])) / m;
+}
+static void MCW_FN(nv_tent_to_interval)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    for (i = 0; i < n; ++i) {
+        MCW_T x = in[i];
+        out[i] = x < 0 ? (x + 1) * (x + 1) / 2 : 1 - (1 - x) * (1 - x) / 2;
+    }
+}
+static void MCW_FN(nv_std_normal_to_square)(size_t n, const void *in_, void *out_) {
+    NV_IN; NV_OUT; size_t i;
+    for (i = 0; i < n; ++i) {
+        MCW_T x = in[2 * i], y = in[2 * i + 1];
+        out[2 * i] = 1 - MCW_EXP(-(x * x + y * y) / 2);
+        out[2 * i + 1] = MCW_FN(nv_azimuth)(x, y);
+    }
+}
+
 #define NAIVE_LIST(X)                                                                       \
     X(square_to_uniform_disk) X(square_to_uniform_disk_pdf) X(uniform_disk_to_square)       \
     X(square_to_uniform_disk_concentric) X(square_to_uniform_disk_concentric_pdf)           \
@@ -514,7 +672,14 @@ static void MCW_FN(nv_square_to_uniform_triangle_3d)(size_t n, const void *in_, 
     X(interval_to_tent) X(interval_to_tent_pdf)                                             \
     X(interval_to_exponential) X(interval_to_exponential_pdf) X(interval_to_std_normal_pdf) \
     X(square_to_std_normal) X(square_to_std_normal_pdf)                                     \
-    X(square_to_uniform_triangle) X(square_to_uniform_triangle_3d)
+    X(square_to_uniform_triangle) X(square_to_uniform_triangle_3d)                         \
+    X(ggx_to_square) X(ggx_lambda) X(beckmann_to_square) X(beckmann_lambda) X(beckmann_g1)  \
+    X(blinn_phong_to_square) X(blinn_phong_d) X(von_mises_fisher_to_square)                 \
+    X(square_to_von_mises_fisher_axis) X(square_to_von_mises_fisher_axis_pdf)               \
+    X(von_mises_fisher_axis_to_square) X(henyey_greenstein_to_square)                       \
+    X(square_to_henyey_greenstein_axis) X(square_to_henyey_greenstein_axis_pdf)             \
+    X(henyey_greenstein_axis_to_square) X(exponential_to_interval) X(tent_to_interval)      \
+    X(std_normal_to_square)
 
 #undef NV_POW
 #undef NV_ACOS

@@ -77,9 +77,11 @@ def test_naive_densities_match_mcwarp(driver, dtype):
         driver.time("naive_proj", 1, 1)
         naive = driver.output_array(c, n).copy()
         assert np.all(np.isfinite(naive)), c["name"]
-        close = np.isclose(naive, ours, rtol=rtol, atol=0)
+        # atol: a textbook form may cancel where the value is tiny (Beckmann's Lambda at
+        # normal incidence is erf(a) - 1 + ... for large a)
+        close = np.isclose(naive, ours, rtol=rtol, atol=1e-5 * np.max(np.abs(ours)))
         # a point on the support's rim may fall either side of the textbook's test
-        assert close.mean() > 0.995, (c["name"], np.max(np.abs(naive / ours - 1)))
+        assert close.mean() > 0.995, (c["name"], float(np.mean(close)))
         checked += 1
     assert checked >= 20
 
@@ -150,3 +152,31 @@ def test_command_line_driver(driver):
     row = json.loads(out)
     assert row["n"] == 1000 and row["ns_min"] <= row["ns_median"] <= row["ns_max"]
     assert subprocess.run([exe, "time", "no_such_warp", "32", "10", "batch"], capture_output=True).returncode == 2
+
+
+@pytest.mark.parametrize("dtype", ["float32", "float64"])
+def test_naive_inverses_undo_the_naive_forward_maps(driver, dtype):
+    """naive inverse(naive forward(u)) == u where both textbook loops exist (the inverse is
+    fed the naive forward map's points through the driver's buffers)."""
+    n = 2000
+    names = {c["name"]: c for c in driver.cases if c["dtype"] == dtype}
+    checked = 0
+    for c in names.values():
+        if c["kind"] != "inverse" or not c["naive"] or not names[c["stem"]]["naive"]:
+            continue
+        fwd = names[c["stem"]]
+        driver.prepare(fwd, n)
+        u = driver.input_array(fwd, n).copy()
+        driver.time("naive_proj", 1, 1)
+        x = driver.output_array(fwd, n).copy()
+        driver.prepare(c, n)
+        driver.input_array(c, n)[...] = x
+        driver.time("naive_proj", 1, 1)
+        back = driver.output_array(c, n).reshape(u.shape)
+        assert np.all(np.isfinite(back)), c["name"]
+        err = np.abs(back - u)
+        err = np.minimum(err, 1 - err)  # the azimuth wraps around
+        tol = 2e-3 if dtype == "float32" else 1e-7
+        assert np.mean(err < tol) > 0.99, (c["name"], float(np.median(err)))
+        checked += 1
+    assert checked >= 15
