@@ -129,6 +129,9 @@ BENCH_WARN := -Wall -Wextra -Wpedantic -Wdouble-promotion -Werror
 BENCH_LOOP_FLAGS_o2 := -std=gnu99 -O2
 BENCH_LOOP_FLAGS_native := -std=gnu99 -O3 -march=native
 BENCH_LOOP_FLAGS_proj := -std=c99 $(CFLAGS_FP)
+# Not linked: -fno-inline keeps every call visible, so python -m mcwarp.bench can read from
+# its call graph which loops reach a transcendental function (libm's or mcwarp's own).
+BENCH_LOOP_FLAGS_probe := -std=gnu99 -O1 -fno-inline -ffunction-sections
 BENCH_OBJS := $(SOURCES:csrc/%.c=$(BENCH)/obj/%.o) $(BENCH)/bench.o \
               $(BENCH)/loops_o2.o $(BENCH)/loops_native.o $(BENCH)/loops_proj.o
 BENCH_ARGS ?=
@@ -147,7 +150,7 @@ $(BENCH)/libmcwbench.so: $(BENCH_OBJS)
 $(BENCH)/mcwbench: bench/main.c $(BENCH_OBJS)
 	$(CC) -std=c99 $(BENCH_WARN) -O2 bench/main.c $(BENCH_OBJS) -lm -lpthread -o $@
 
-bench-driver: $(BENCH)/libmcwbench.so $(BENCH)/mcwbench
+bench-driver: $(BENCH)/libmcwbench.so $(BENCH)/mcwbench $(BENCH)/loops_probe.o
 
 bench: $(VENV)/.built bench-driver
 	$(PY) -m mcwarp.bench $(BENCH_ARGS)

@@ -1,6 +1,7 @@
 /* bench/naive.h -- the textbook formulas, written plainly over libm, as a renderer would
  * type them in: the "naive" baseline of `make bench`.  Included once per precision by
- * bench/loops.c, inside a precision context (MCW_T, MCW_FN, MCW_R, MCW_SQRT ...).
+ * bench/loops.c, inside a precision context (MCW_T, MCW_FN, MCW_R); libm is called by its
+ * own names (NV_EXP = expf / exp ...), never through the kit, whose MCW_EXP is mcwarp's.
  *
  * Each loop takes the benchmark's parameter values (bench/params.h) prepared once, as a
  * renderer would keep a material's constants, and then walks the points.  They are
@@ -13,12 +14,30 @@
  * for (forward stem, <stem>_pdf, the inverse, or a function of MCW_FUNCTIONS).
  */
 
+/* libm itself, never the precision kit's names (NV_EXP, NV_LOG, NV_ATAN2 ... are
+ * mcwarp's own vectorisable functions). */
 #if MCW_PREC == 32
 #define NV_POW powf
-#define NV_ACOS acosf
+#define NV_EXP expf
+#define NV_LOG logf
+#define NV_SIN sinf
+#define NV_COS cosf
+#define NV_ATAN2 atan2f
+#define NV_ERF erff
+#define NV_SQRT sqrtf
+#define NV_FABS fabsf
+#define NV_COPYSIGN copysignf
 #else
 #define NV_POW pow
-#define NV_ACOS acos
+#define NV_EXP exp
+#define NV_LOG log
+#define NV_SIN sin
+#define NV_COS cos
+#define NV_ATAN2 atan2
+#define NV_ERF erf
+#define NV_SQRT sqrt
+#define NV_FABS fabs
+#define NV_COPYSIGN copysign
 #endif
 #define NV_PI MCW_R(3.14159265358979323846)
 #define NV_POS(x) MCW_FN(nv_pos)(x)
@@ -55,9 +74,9 @@ typedef struct { MCW_T t[3], b[3], n[3]; } MCW_FN(nv_frame);
 static MCW_FN(nv_frame) MCW_FN(nv_make_frame)(void) {
     MCW_FN(nv_frame) f;
     const MCW_T *a = MCW_FN(nv_axis);
-    MCW_T len = MCW_SQRT(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
+    MCW_T len = NV_SQRT(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]);
     MCW_T nx = a[0] / len, ny = a[1] / len, nz = a[2] / len;
-    MCW_T sign = MCW_COPYSIGN(MCW_R(1.0), nz);
+    MCW_T sign = NV_COPYSIGN(MCW_R(1.0), nz);
     MCW_T p = MCW_R(-1.0) / (sign + nz), q = nx * ny * p;
     f.t[0] = MCW_R(1.0) + sign * nx * nx * p; f.t[1] = sign * q; f.t[2] = -sign * nx;
     f.b[0] = q; f.b[1] = sign + ny * ny * p; f.b[2] = -ny;
@@ -67,7 +86,7 @@ static MCW_FN(nv_frame) MCW_FN(nv_make_frame)(void) {
 
 /* The inverse's azimuth in [0, 1). */
 static MCW_T MCW_FN(nv_azimuth)(MCW_T x, MCW_T y) {
-    MCW_T phi = MCW_ATAN2(y, x);
+    MCW_T phi = NV_ATAN2(y, x);
     if (phi < 0) phi += 2 * NV_PI;
     return phi / (2 * NV_PI);
 }
@@ -75,11 +94,11 @@ static MCW_T MCW_FN(nv_azimuth)(MCW_T x, MCW_T y) {
 /* A direction (s cos phi, s sin phi, c) in the frame f, stored at o. */
 #define NV_STORE_DIR(o, s, c, phi)                                                          \
     do {                                                                                    \
-        (o)[0] = (s) * MCW_COS(phi); (o)[1] = (s) * MCW_SIN(phi); (o)[2] = (c);              \
+        (o)[0] = (s) * NV_COS(phi); (o)[1] = (s) * NV_SIN(phi); (o)[2] = (c);              \
     } while (0)
 #define NV_STORE_DIR_FRAME(o, f, s, c, phi)                                                  \
     do {                                                                                    \
-        MCW_T lx_ = (s) * MCW_COS(phi), ly_ = (s) * MCW_SIN(phi), lz_ = (c);                 \
+        MCW_T lx_ = (s) * NV_COS(phi), ly_ = (s) * NV_SIN(phi), lz_ = (c);                 \
         (o)[0] = lx_ * (f).t[0] + ly_ * (f).b[0] + lz_ * (f).n[0];                           \
         (o)[1] = lx_ * (f).t[1] + ly_ * (f).b[1] + lz_ * (f).n[1];                           \
         (o)[2] = lx_ * (f).t[2] + ly_ * (f).b[2] + lz_ * (f).n[2];                           \
@@ -90,9 +109,9 @@ static MCW_T MCW_FN(nv_azimuth)(MCW_T x, MCW_T y) {
 static void MCW_FN(nv_square_to_uniform_disk)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     for (i = 0; i < n; ++i) {
-        MCW_T r = MCW_SQRT(in[2 * i]), phi = 2 * NV_PI * in[2 * i + 1];
-        out[2 * i] = r * MCW_COS(phi);
-        out[2 * i + 1] = r * MCW_SIN(phi);
+        MCW_T r = NV_SQRT(in[2 * i]), phi = 2 * NV_PI * in[2 * i + 1];
+        out[2 * i] = r * NV_COS(phi);
+        out[2 * i + 1] = r * NV_SIN(phi);
     }
 }
 static void MCW_FN(nv_square_to_uniform_disk_pdf)(size_t n, const void *in_, void *out_) {
@@ -124,8 +143,8 @@ static void MCW_FN(nv_square_to_uniform_disk_concentric)(size_t n, const void *i
             r = b;
             phi = NV_PI / 2 - (NV_PI / 4) * (a / b);
         }
-        out[2 * i] = r * MCW_COS(phi);
-        out[2 * i + 1] = r * MCW_SIN(phi);
+        out[2 * i] = r * NV_COS(phi);
+        out[2 * i + 1] = r * NV_SIN(phi);
     }
 }
 static void MCW_FN(nv_square_to_uniform_disk_concentric_pdf)(size_t n, const void *in_, void *out_) {
@@ -136,7 +155,7 @@ static void MCW_FN(nv_uniform_disk_to_square_concentric)(size_t n, const void *i
     NV_IN; NV_OUT; size_t i;
     for (i = 0; i < n; ++i) {
         MCW_T x = in[2 * i], y = in[2 * i + 1];
-        MCW_T r = MCW_SQRT(x * x + y * y), phi = MCW_ATAN2(y, x), a, b;
+        MCW_T r = NV_SQRT(x * x + y * y), phi = NV_ATAN2(y, x), a, b;
         if (phi < -NV_PI / 4) phi += 2 * NV_PI;
         if (phi < NV_PI / 4) {
             a = r;
@@ -160,7 +179,7 @@ static void MCW_FN(nv_uniform_disk_to_square_concentric)(size_t n, const void *i
 static void MCW_FN(nv_square_to_uniform_sphere)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     for (i = 0; i < n; ++i) {
-        MCW_T z = 1 - 2 * in[2 * i], r = MCW_SQRT(NV_POS(1 - z * z)), phi = 2 * NV_PI * in[2 * i + 1];
+        MCW_T z = 1 - 2 * in[2 * i], r = NV_SQRT(NV_POS(1 - z * z)), phi = 2 * NV_PI * in[2 * i + 1];
         NV_STORE_DIR(out + 3 * i, r, z, phi);
     }
 }
@@ -179,7 +198,7 @@ static void MCW_FN(nv_uniform_sphere_to_square)(size_t n, const void *in_, void 
 static void MCW_FN(nv_square_to_uniform_hemisphere)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     for (i = 0; i < n; ++i) {
-        MCW_T z = in[2 * i], r = MCW_SQRT(NV_POS(1 - z * z)), phi = 2 * NV_PI * in[2 * i + 1];
+        MCW_T z = in[2 * i], r = NV_SQRT(NV_POS(1 - z * z)), phi = 2 * NV_PI * in[2 * i + 1];
         NV_STORE_DIR(out + 3 * i, r, z, phi);
     }
 }
@@ -199,8 +218,8 @@ static void MCW_FN(nv_uniform_hemisphere_to_square)(size_t n, const void *in_, v
 static void MCW_FN(nv_square_to_cosine_hemisphere)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     for (i = 0; i < n; ++i) {
-        MCW_T r = MCW_SQRT(in[2 * i]), phi = 2 * NV_PI * in[2 * i + 1];
-        NV_STORE_DIR(out + 3 * i, r, MCW_SQRT(NV_POS(1 - r * r)), phi);
+        MCW_T r = NV_SQRT(in[2 * i]), phi = 2 * NV_PI * in[2 * i + 1];
+        NV_STORE_DIR(out + 3 * i, r, NV_SQRT(NV_POS(1 - r * r)), phi);
     }
 }
 static void MCW_FN(nv_square_to_cosine_hemisphere_pdf)(size_t n, const void *in_, void *out_) {
@@ -224,7 +243,7 @@ static void MCW_FN(nv_square_to_phong_lobe)(size_t n, const void *in_, void *out
     NV_IN; NV_OUT; size_t i;
     MCW_T e = 1 / (MCW_FN(nv_exponent) + 1);
     for (i = 0; i < n; ++i) {
-        MCW_T c = NV_POW(in[2 * i], e), s = MCW_SQRT(NV_POS(1 - c * c));
+        MCW_T c = NV_POW(in[2 * i], e), s = NV_SQRT(NV_POS(1 - c * c));
         NV_STORE_DIR(out + 3 * i, s, c, 2 * NV_PI * in[2 * i + 1]);
     }
 }
@@ -249,7 +268,7 @@ static void MCW_FN(nv_square_to_phong_lobe_axis)(size_t n, const void *in_, void
     MCW_T e = 1 / (MCW_FN(nv_exponent) + 1);
     MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
     for (i = 0; i < n; ++i) {
-        MCW_T c = NV_POW(in[2 * i], e), s = MCW_SQRT(NV_POS(1 - c * c));
+        MCW_T c = NV_POW(in[2 * i], e), s = NV_SQRT(NV_POS(1 - c * c));
         NV_STORE_DIR_FRAME(out + 3 * i, f, s, c, 2 * NV_PI * in[2 * i + 1]);
     }
 }
@@ -281,7 +300,7 @@ static void MCW_FN(nv_phong_lobe_axis_to_square)(size_t n, const void *in_, void
         MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();                                       \
         (void)f;                                                                            \
         for (i = 0; i < n; ++i) {                                                           \
-            MCW_T c = 1 - in[2 * i] * (1 - cos_max), s = MCW_SQRT(NV_POS(1 - c * c));      \
+            MCW_T c = 1 - in[2 * i] * (1 - cos_max), s = NV_SQRT(NV_POS(1 - c * c));      \
             if (framed) NV_STORE_DIR_FRAME(out + 3 * i, f, s, c, 2 * NV_PI * in[2 * i + 1]); \
             else NV_STORE_DIR(out + 3 * i, s, c, 2 * NV_PI * in[2 * i + 1]);                 \
         }                                                                                   \
@@ -307,24 +326,24 @@ static void MCW_FN(nv_phong_lobe_axis_to_square)(size_t n, const void *in_, void
                                     : MCW_FN(nv_azimuth)(w[0], w[1]);                       \
         }                                                                                   \
     }
-NV_CONE(uniform_cone, MCW_COS(MCW_FN(nv_half_angle)), 0)
-NV_CONE(uniform_cone_axis, MCW_COS(MCW_FN(nv_half_angle)), 1)
+NV_CONE(uniform_cone, NV_COS(MCW_FN(nv_half_angle)), 0)
+NV_CONE(uniform_cone_axis, NV_COS(MCW_FN(nv_half_angle)), 1)
 NV_CONE(uniform_cap, 1 - MCW_FN(nv_one_minus_cos), 0)
 NV_CONE(uniform_cap_axis, 1 - MCW_FN(nv_one_minus_cos), 1)
 
 /* ---- von Mises-Fisher (Jakob 2012's formula, without its 1 - cos rewriting) ---- */
 static void MCW_FN(nv_square_to_von_mises_fisher)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    MCW_T k = MCW_FN(nv_kappa), e = MCW_EXP(-2 * k);
+    MCW_T k = MCW_FN(nv_kappa), e = NV_EXP(-2 * k);
     for (i = 0; i < n; ++i) {
-        MCW_T u = in[2 * i], c = 1 + MCW_LOG(u + (1 - u) * e) / k, s = MCW_SQRT(NV_POS(1 - c * c));
+        MCW_T u = in[2 * i], c = 1 + NV_LOG(u + (1 - u) * e) / k, s = NV_SQRT(NV_POS(1 - c * c));
         NV_STORE_DIR(out + 3 * i, s, c, 2 * NV_PI * in[2 * i + 1]);
     }
 }
 static void MCW_FN(nv_square_to_von_mises_fisher_pdf)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    MCW_T k = MCW_FN(nv_kappa), norm = k / (2 * NV_PI * (1 - MCW_EXP(-2 * k)));
-    for (i = 0; i < n; ++i) out[i] = norm * MCW_EXP(k * (in[3 * i + 2] - 1));
+    MCW_T k = MCW_FN(nv_kappa), norm = k / (2 * NV_PI * (1 - NV_EXP(-2 * k)));
+    for (i = 0; i < n; ++i) out[i] = norm * NV_EXP(k * (in[3 * i + 2] - 1));
 }
 
 /* ---- Henyey-Greenstein (PBRT-v3's inverse cdf; g > 0 scatters towards +z) ---- */
@@ -333,7 +352,7 @@ static void MCW_FN(nv_square_to_henyey_greenstein)(size_t n, const void *in_, vo
     MCW_T g = MCW_FN(nv_g);
     for (i = 0; i < n; ++i) {
         MCW_T sq = (1 - g * g) / (1 + g - 2 * g * in[2 * i]);
-        MCW_T c = (1 + g * g - sq * sq) / (2 * g), s = MCW_SQRT(NV_POS(1 - c * c));
+        MCW_T c = (1 + g * g - sq * sq) / (2 * g), s = NV_SQRT(NV_POS(1 - c * c));
         NV_STORE_DIR(out + 3 * i, s, c, 2 * NV_PI * in[2 * i + 1]);
     }
 }
@@ -342,7 +361,7 @@ static void MCW_FN(nv_square_to_henyey_greenstein_pdf)(size_t n, const void *in_
     MCW_T g = MCW_FN(nv_g);
     for (i = 0; i < n; ++i) {
         MCW_T d = 1 + g * g - 2 * g * in[3 * i + 2];
-        out[i] = (1 - g * g) / (4 * NV_PI * d * MCW_SQRT(d));
+        out[i] = (1 - g * g) / (4 * NV_PI * d * NV_SQRT(d));
     }
 }
 
@@ -352,7 +371,7 @@ static void MCW_FN(nv_square_to_ggx)(size_t n, const void *in_, void *out_) {
     MCW_T a2 = MCW_FN(nv_alpha) * MCW_FN(nv_alpha);
     for (i = 0; i < n; ++i) {
         MCW_T u = in[2 * i], t2 = a2 * u / (1 - u);
-        MCW_T c = 1 / MCW_SQRT(1 + t2), s = MCW_SQRT(NV_POS(1 - c * c));
+        MCW_T c = 1 / NV_SQRT(1 + t2), s = NV_SQRT(NV_POS(1 - c * c));
         NV_STORE_DIR(out + 3 * i, s, c, 2 * NV_PI * in[2 * i + 1]);
     }
 }
@@ -377,15 +396,15 @@ static void MCW_FN(nv_ggx_g1)(size_t n, const void *in_, void *out_) {
     MCW_T a2 = MCW_FN(nv_alpha) * MCW_FN(nv_alpha);
     for (i = 0; i < n; ++i) {
         MCW_T c = in[3 * i + 2], c2 = c * c, t2 = (1 - c2) / c2;
-        out[i] = 2 / (1 + MCW_SQRT(1 + a2 * t2));
+        out[i] = 2 / (1 + NV_SQRT(1 + a2 * t2));
     }
 }
 static void MCW_FN(nv_square_to_beckmann)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     MCW_T a2 = MCW_FN(nv_alpha) * MCW_FN(nv_alpha);
     for (i = 0; i < n; ++i) {
-        MCW_T t2 = -a2 * MCW_LOG(1 - in[2 * i]);
-        MCW_T c = 1 / MCW_SQRT(1 + t2), s = MCW_SQRT(NV_POS(1 - c * c));
+        MCW_T t2 = -a2 * NV_LOG(1 - in[2 * i]);
+        MCW_T c = 1 / NV_SQRT(1 + t2), s = NV_SQRT(NV_POS(1 - c * c));
         NV_STORE_DIR(out + 3 * i, s, c, 2 * NV_PI * in[2 * i + 1]);
     }
 }
@@ -394,7 +413,7 @@ static void MCW_FN(nv_beckmann_d)(size_t n, const void *in_, void *out_) {
     MCW_T a2 = MCW_FN(nv_alpha) * MCW_FN(nv_alpha);
     for (i = 0; i < n; ++i) {
         MCW_T c = in[3 * i + 2], c2 = c * c;
-        out[i] = c > 0 ? MCW_EXP(-(1 - c2) / (c2 * a2)) / (NV_PI * a2 * c2 * c2) : 0;
+        out[i] = c > 0 ? NV_EXP(-(1 - c2) / (c2 * a2)) / (NV_PI * a2 * c2 * c2) : 0;
     }
 }
 static void MCW_FN(nv_square_to_beckmann_pdf)(size_t n, const void *in_, void *out_) {
@@ -402,14 +421,14 @@ static void MCW_FN(nv_square_to_beckmann_pdf)(size_t n, const void *in_, void *o
     MCW_T a2 = MCW_FN(nv_alpha) * MCW_FN(nv_alpha);
     for (i = 0; i < n; ++i) {
         MCW_T c = in[3 * i + 2], c2 = c * c;
-        out[i] = c > 0 ? MCW_EXP(-(1 - c2) / (c2 * a2)) / (NV_PI * a2 * c2 * c) : 0;
+        out[i] = c > 0 ? NV_EXP(-(1 - c2) / (c2 * a2)) / (NV_PI * a2 * c2 * c) : 0;
     }
 }
 static void MCW_FN(nv_square_to_blinn_phong)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     MCW_T e = 1 / (MCW_FN(nv_exponent) + 2);
     for (i = 0; i < n; ++i) {
-        MCW_T c = NV_POW(in[2 * i], e), s = MCW_SQRT(NV_POS(1 - c * c));
+        MCW_T c = NV_POW(in[2 * i], e), s = NV_SQRT(NV_POS(1 - c * c));
         NV_STORE_DIR(out + 3 * i, s, c, 2 * NV_PI * in[2 * i + 1]);
     }
 }
@@ -427,46 +446,46 @@ static void MCW_FN(nv_interval_to_tent)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     for (i = 0; i < n; ++i) {
         MCW_T u = in[i];
-        out[i] = u < MCW_R(0.5) ? MCW_SQRT(2 * u) - 1 : 1 - MCW_SQRT(2 - 2 * u);
+        out[i] = u < MCW_R(0.5) ? NV_SQRT(2 * u) - 1 : 1 - NV_SQRT(2 - 2 * u);
     }
 }
 static void MCW_FN(nv_interval_to_tent_pdf)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    for (i = 0; i < n; ++i) out[i] = NV_POS(1 - MCW_FABS(in[i]));
+    for (i = 0; i < n; ++i) out[i] = NV_POS(1 - NV_FABS(in[i]));
 }
 /* -log(1 - u (1 - e^(-rate x_max))) / rate: the same truncated density, in log, not log1p. */
 static void MCW_FN(nv_interval_to_exponential)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    MCW_T r = MCW_FN(nv_rate), m = 1 - MCW_EXP(-r * MCW_FN(nv_x_max));
-    for (i = 0; i < n; ++i) out[i] = -MCW_LOG(1 - in[i] * m) / r;
+    MCW_T r = MCW_FN(nv_rate), m = 1 - NV_EXP(-r * MCW_FN(nv_x_max));
+    for (i = 0; i < n; ++i) out[i] = -NV_LOG(1 - in[i] * m) / r;
 }
 static void MCW_FN(nv_interval_to_exponential_pdf)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    MCW_T r = MCW_FN(nv_rate), xm = MCW_FN(nv_x_max), k = r / (1 - MCW_EXP(-r * xm));
+    MCW_T r = MCW_FN(nv_rate), xm = MCW_FN(nv_x_max), k = r / (1 - NV_EXP(-r * xm));
     for (i = 0; i < n; ++i) {
         MCW_T x = in[i];
-        out[i] = x >= 0 && x <= xm ? k * MCW_EXP(-r * x) : 0;
+        out[i] = x >= 0 && x <= xm ? k * NV_EXP(-r * x) : 0;
     }
 }
 static void MCW_FN(nv_interval_to_std_normal_pdf)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    MCW_T k = 1 / MCW_SQRT(2 * NV_PI);
-    for (i = 0; i < n; ++i) out[i] = k * MCW_EXP(-in[i] * in[i] / 2);
+    MCW_T k = 1 / NV_SQRT(2 * NV_PI);
+    for (i = 0; i < n; ++i) out[i] = k * NV_EXP(-in[i] * in[i] / 2);
 }
 /* Box-Muller. */
 static void MCW_FN(nv_square_to_std_normal)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     for (i = 0; i < n; ++i) {
-        MCW_T r = MCW_SQRT(-2 * MCW_LOG(1 - in[2 * i])), phi = 2 * NV_PI * in[2 * i + 1];
-        out[2 * i] = r * MCW_COS(phi);
-        out[2 * i + 1] = r * MCW_SIN(phi);
+        MCW_T r = NV_SQRT(-2 * NV_LOG(1 - in[2 * i])), phi = 2 * NV_PI * in[2 * i + 1];
+        out[2 * i] = r * NV_COS(phi);
+        out[2 * i + 1] = r * NV_SIN(phi);
     }
 }
 static void MCW_FN(nv_square_to_std_normal_pdf)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     for (i = 0; i < n; ++i) {
         MCW_T x = in[2 * i], y = in[2 * i + 1];
-        out[i] = MCW_EXP(-(x * x + y * y) / 2) / (2 * NV_PI);
+        out[i] = NV_EXP(-(x * x + y * y) / 2) / (2 * NV_PI);
     }
 }
 
@@ -475,7 +494,7 @@ static void MCW_FN(nv_square_to_std_normal_pdf)(size_t n, const void *in_, void 
 static void MCW_FN(nv_square_to_uniform_triangle)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     for (i = 0; i < n; ++i) {
-        MCW_T s = MCW_SQRT(in[2 * i]);
+        MCW_T s = NV_SQRT(in[2 * i]);
         out[2 * i] = 1 - s;
         out[2 * i + 1] = in[2 * i + 1] * s;
     }
@@ -484,7 +503,7 @@ static void MCW_FN(nv_square_to_uniform_triangle_3d)(size_t n, const void *in_, 
     NV_IN; NV_OUT; size_t i;
     const MCW_T *v = MCW_FN(nv_vertices);
     for (i = 0; i < n; ++i) {
-        MCW_T s = MCW_SQRT(in[2 * i]), b0 = 1 - s, b1 = in[2 * i + 1] * s, b2 = 1 - b0 - b1;
+        MCW_T s = NV_SQRT(in[2 * i]), b0 = 1 - s, b1 = in[2 * i + 1] * s, b2 = 1 - b0 - b1;
         int k;
         for (k = 0; k < 3; ++k) out[3 * i + k] = b0 * v[k] + b1 * v[3 + k] + b2 * v[6 + k];
     }
@@ -506,7 +525,7 @@ static void MCW_FN(nv_ggx_lambda)(size_t n, const void *in_, void *out_) {
     MCW_T a2 = MCW_FN(nv_alpha) * MCW_FN(nv_alpha);
     for (i = 0; i < n; ++i) {
         MCW_T z2 = in[3 * i + 2] * in[3 * i + 2], t2 = (1 - z2) / z2;
-        out[i] = (MCW_SQRT(1 + a2 * t2) - 1) / 2;
+        out[i] = (NV_SQRT(1 + a2 * t2) - 1) / 2;
     }
 }
 static void MCW_FN(nv_beckmann_to_square)(size_t n, const void *in_, void *out_) {
@@ -515,7 +534,7 @@ static void MCW_FN(nv_beckmann_to_square)(size_t n, const void *in_, void *out_)
     for (i = 0; i < n; ++i) {
         const MCW_T *w = in + 3 * i;
         MCW_T z2 = w[2] * w[2], t2 = (1 - z2) / z2;
-        out[2 * i] = 1 - MCW_EXP(-t2 / a2);
+        out[2 * i] = 1 - NV_EXP(-t2 / a2);
         out[2 * i + 1] = MCW_FN(nv_azimuth)(w[0], w[1]);
     }
 }
@@ -524,16 +543,16 @@ static void MCW_FN(nv_beckmann_lambda)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     MCW_T alpha = MCW_FN(nv_alpha);
     for (i = 0; i < n; ++i) {
-        MCW_T z = MCW_FABS(in[3 * i + 2]), s = MCW_SQRT(NV_POS(1 - z * z)), a = z / (alpha * s);
-        out[i] = (MCW_ERF(a) - 1) / 2 + MCW_EXP(-a * a) / (2 * a * MCW_SQRT(NV_PI));
+        MCW_T z = NV_FABS(in[3 * i + 2]), s = NV_SQRT(NV_POS(1 - z * z)), a = z / (alpha * s);
+        out[i] = (NV_ERF(a) - 1) / 2 + NV_EXP(-a * a) / (2 * a * NV_SQRT(NV_PI));
     }
 }
 static void MCW_FN(nv_beckmann_g1)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
     MCW_T alpha = MCW_FN(nv_alpha);
     for (i = 0; i < n; ++i) {
-        MCW_T z = MCW_FABS(in[3 * i + 2]), s = MCW_SQRT(NV_POS(1 - z * z)), a = z / (alpha * s);
-        out[i] = 1 / (1 + (MCW_ERF(a) - 1) / 2 + MCW_EXP(-a * a) / (2 * a * MCW_SQRT(NV_PI)));
+        MCW_T z = NV_FABS(in[3 * i + 2]), s = NV_SQRT(NV_POS(1 - z * z)), a = z / (alpha * s);
+        out[i] = 1 / (1 + (NV_ERF(a) - 1) / 2 + NV_EXP(-a * a) / (2 * a * NV_SQRT(NV_PI)));
     }
 }
 static void MCW_FN(nv_blinn_phong_to_square)(size_t n, const void *in_, void *out_) {
@@ -554,35 +573,35 @@ static void MCW_FN(nv_blinn_phong_d)(size_t n, const void *in_, void *out_) {
 }
 static void MCW_FN(nv_von_mises_fisher_to_square)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    MCW_T k = MCW_FN(nv_kappa), e = MCW_EXP(-2 * k);
+    MCW_T k = MCW_FN(nv_kappa), e = NV_EXP(-2 * k);
     for (i = 0; i < n; ++i) {
         const MCW_T *w = in + 3 * i;
-        out[2 * i] = (MCW_EXP(k * (w[2] - 1)) - e) / (1 - e);
+        out[2 * i] = (NV_EXP(k * (w[2] - 1)) - e) / (1 - e);
         out[2 * i + 1] = MCW_FN(nv_azimuth)(w[0], w[1]);
     }
 }
 static void MCW_FN(nv_square_to_von_mises_fisher_axis)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    MCW_T k = MCW_FN(nv_kappa), e = MCW_EXP(-2 * k);
+    MCW_T k = MCW_FN(nv_kappa), e = NV_EXP(-2 * k);
     MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
     for (i = 0; i < n; ++i) {
-        MCW_T u = in[2 * i], c = 1 + MCW_LOG(u + (1 - u) * e) / k, s = MCW_SQRT(NV_POS(1 - c * c));
+        MCW_T u = in[2 * i], c = 1 + NV_LOG(u + (1 - u) * e) / k, s = NV_SQRT(NV_POS(1 - c * c));
         NV_STORE_DIR_FRAME(out + 3 * i, f, s, c, 2 * NV_PI * in[2 * i + 1]);
     }
 }
 static void MCW_FN(nv_square_to_von_mises_fisher_axis_pdf)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    MCW_T k = MCW_FN(nv_kappa), norm = k / (2 * NV_PI * (1 - MCW_EXP(-2 * k)));
+    MCW_T k = MCW_FN(nv_kappa), norm = k / (2 * NV_PI * (1 - NV_EXP(-2 * k)));
     MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
-    for (i = 0; i < n; ++i) out[i] = norm * MCW_EXP(k * (NV_DOT3(in + 3 * i, f.n) - 1));
+    for (i = 0; i < n; ++i) out[i] = norm * NV_EXP(k * (NV_DOT3(in + 3 * i, f.n) - 1));
 }
 static void MCW_FN(nv_von_mises_fisher_axis_to_square)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    MCW_T k = MCW_FN(nv_kappa), e = MCW_EXP(-2 * k);
+    MCW_T k = MCW_FN(nv_kappa), e = NV_EXP(-2 * k);
     MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
     for (i = 0; i < n; ++i) {
         const MCW_T *w = in + 3 * i;
-        out[2 * i] = (MCW_EXP(k * (NV_DOT3(w, f.n) - 1)) - e) / (1 - e);
+        out[2 * i] = (NV_EXP(k * (NV_DOT3(w, f.n) - 1)) - e) / (1 - e);
         out[2 * i + 1] = MCW_FN(nv_azimuth)(NV_DOT3(w, f.t), NV_DOT3(w, f.b));
     }
 }
@@ -592,7 +611,7 @@ static void MCW_FN(nv_henyey_greenstein_to_square)(size_t n, const void *in_, vo
     MCW_T g = MCW_FN(nv_g);
     for (i = 0; i < n; ++i) {
         const MCW_T *w = in + 3 * i;
-        MCW_T sq = MCW_SQRT(1 + g * g - 2 * g * w[2]);
+        MCW_T sq = NV_SQRT(1 + g * g - 2 * g * w[2]);
         out[2 * i] = (1 + g - (1 - g * g) / sq) / (2 * g);
         out[2 * i + 1] = MCW_FN(nv_azimuth)(w[0], w[1]);
     }
@@ -603,7 +622,7 @@ static void MCW_FN(nv_square_to_henyey_greenstein_axis)(size_t n, const void *in
     MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
     for (i = 0; i < n; ++i) {
         MCW_T sq = (1 - g * g) / (1 + g - 2 * g * in[2 * i]);
-        MCW_T c = (1 + g * g - sq * sq) / (2 * g), s = MCW_SQRT(NV_POS(1 - c * c));
+        MCW_T c = (1 + g * g - sq * sq) / (2 * g), s = NV_SQRT(NV_POS(1 - c * c));
         NV_STORE_DIR_FRAME(out + 3 * i, f, s, c, 2 * NV_PI * in[2 * i + 1]);
     }
 }
@@ -613,7 +632,7 @@ static void MCW_FN(nv_square_to_henyey_greenstein_axis_pdf)(size_t n, const void
     MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
     for (i = 0; i < n; ++i) {
         MCW_T d = 1 + g * g - 2 * g * NV_DOT3(in + 3 * i, f.n);
-        out[i] = (1 - g * g) / (4 * NV_PI * d * MCW_SQRT(d));
+        out[i] = (1 - g * g) / (4 * NV_PI * d * NV_SQRT(d));
     }
 }
 static void MCW_FN(nv_henyey_greenstein_axis_to_square)(size_t n, const void *in_, void *out_) {
@@ -622,15 +641,15 @@ static void MCW_FN(nv_henyey_greenstein_axis_to_square)(size_t n, const void *in
     MCW_FN(nv_frame) f = MCW_FN(nv_make_frame)();
     for (i = 0; i < n; ++i) {
         const MCW_T *w = in + 3 * i;
-        MCW_T sq = MCW_SQRT(1 + g * g - 2 * g * NV_DOT3(w, f.n));
+        MCW_T sq = NV_SQRT(1 + g * g - 2 * g * NV_DOT3(w, f.n));
         out[2 * i] = (1 + g - (1 - g * g) / sq) / (2 * g);
         out[2 * i + 1] = MCW_FN(nv_azimuth)(NV_DOT3(w, f.t), NV_DOT3(w, f.b));
     }
 }
 static void MCW_FN(nv_exponential_to_interval)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
-    MCW_T r = MCW_FN(nv_rate), m = 1 - MCW_EXP(-r * MCW_FN(nv_x_max));
-    for (i = 0; i < n; ++i) out[i] = (1 - MCW_EXP(-r * in[i])) / m;
+    MCW_T r = MCW_FN(nv_rate), m = 1 - NV_EXP(-r * MCW_FN(nv_x_max));
+    for (i = 0; i < n; ++i) out[i] = (1 - NV_EXP(-r * in[i])) / m;
 }
 static void MCW_FN(nv_tent_to_interval)(size_t n, const void *in_, void *out_) {
     NV_IN; NV_OUT; size_t i;
@@ -643,7 +662,7 @@ static void MCW_FN(nv_std_normal_to_square)(size_t n, const void *in_, void *out
     NV_IN; NV_OUT; size_t i;
     for (i = 0; i < n; ++i) {
         MCW_T x = in[2 * i], y = in[2 * i + 1];
-        out[2 * i] = 1 - MCW_EXP(-(x * x + y * y) / 2);
+        out[2 * i] = 1 - NV_EXP(-(x * x + y * y) / 2);
         out[2 * i + 1] = MCW_FN(nv_azimuth)(x, y);
     }
 }
@@ -682,7 +701,15 @@ static void MCW_FN(nv_std_normal_to_square)(size_t n, const void *in_, void *out
     X(std_normal_to_square)
 
 #undef NV_POW
-#undef NV_ACOS
+#undef NV_EXP
+#undef NV_LOG
+#undef NV_SIN
+#undef NV_COS
+#undef NV_ATAN2
+#undef NV_ERF
+#undef NV_SQRT
+#undef NV_FABS
+#undef NV_COPYSIGN
 #undef NV_PI
 #undef NV_POS
 #undef NV_IN

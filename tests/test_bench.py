@@ -60,6 +60,9 @@ def test_transcendental_calls_are_read_from_the_object(tiny):
     assert any("sin" in f or "cos" in f for f in calls["naive"]["square_to_uniform_disk|f32"])
     assert calls["naive"]["square_to_uniform_sphere_pdf|f32"] == []
     assert any("pow" in f for f in calls["naive"]["square_to_phong_lobe|f32"])
+    # the inline Phong lobe reaches a logarithm (libm's or mcwarp's own); the tent none
+    assert any("log" in f for f in calls["inline"]["square_to_phong_lobe|f64"])
+    assert calls["inline"]["interval_to_tent|f64"] == []
 
 
 @pytest.mark.parametrize("dtype", ["float32", "float64"])

@@ -100,9 +100,8 @@ def f64_rows(t):
 
 
 def transcendental_names(t):
-    """{(C name, dtype): libm calls}: the cases whose inline loop or naive textbook loop calls
-    a libm function other than sqrt (mcwarp's own polynomial sin/cos count through the
-    naive loop, which calls sinf/cosf)."""
+    """{(C name, dtype): transcendental functions}: the cases whose inline loop or naive
+    textbook loop reaches one (libm's, or mcwarp's own)."""
     calls = t.res.get("transcendental") or {}
     out = {}
     for kind in ("inline", "naive"):
@@ -296,11 +295,16 @@ def write(res, path, png=True):
               "inverses\" are the pdfs (<= 1.5) and inverses (<= 2.5) of every warp of both forward lines; "
               "the bound is the same-run memcpy of 20 B a point (40 B in float64) whatever the case's own "
               "bytes. A warp \"calls a transcendental function\" when its inline loop or its textbook loop "
-              "calls libm beyond sqrt (read from the object code); one without a naive loop is listed, not "
-              "judged. The Python N = 1 line uses the whole call without `out=`. Bit identity across "
+              "reaches a transcendental function, libm's or mcwarp's own (read from the object code's call "
+              "graph); one without a naive loop is listed, not judged. The Python N = 1 line uses the whole call without `out=`. Bit identity across "
               "dispatch levels and thread counts is a test (`make test`), not a benchmark line. The "
               "sections below give every number behind each verdict.", ""]
 
+    same = [m.get("python_same_bits") for m in res.get("meta", {}).values() if "python_same_bits" in m]
+    if same:
+        lines += [f"Sanity: the Python call and the driver's C kernel gave the same bits in {sum(same)} of "
+                  f"{len(same)} cases (they are the same code; a mismatch means a stale build)"
+                  + ("." if all(same) else ": **rebuild** (`make all`) and rerun."), ""]
     lines += ["## Memory-bound targets: f32, N = 1e7, one thread", "",
               f"Command: `{cmd}` (rows `batch`, `copy_ref`, N = 10000000, float32).", "",
               _table(["case", "kind", "kernel ns", "20 B copy ns", "kernel / copy", "limit", "verdict"],
@@ -347,11 +351,13 @@ def write(res, path, png=True):
     # in-cache naive/kernel
     lines += ["## In cache (N = 1e5): naive libm loop / kernel, for the warps whose inline form calls a "
               "transcendental function", "",
-              "Which cases call one is read from the -O2 object (`objdump -dr` of build/bench/loops_o2.o: "
-              "calls into libm other than sqrt, from the inline loop or from the naive textbook loop). "
+              "Which cases call one is read from the call graph of build/bench/loops_probe.o (bench/loops.c "
+              "at -O1 -fno-inline, `objdump -dr`): the inline loop or the naive textbook loop reaches one "
+              "of libm's transcendental functions or one of mcwarp's own (impl/vmath.inl, the sincos "
+              "polynomials; marked `(mcwarp)`). "
               "The naive loop here is built with the project's flags (`naive_proj`).", "",
               f"Command: `{cmd}` (rows `batch`, `naive_proj`, N = 100000).", "",
-              _table(["case", "dtype", "libm calls", "kernel ns", "naive ns", "naive / kernel", "verdict (>= 4)"],
+              _table(["case", "dtype", "transcendental functions reached", "kernel ns", "naive ns", "naive / kernel", "verdict (>= 4)"],
                      nv), ""]
     if nv_missing:
         lines += ["No naive loop written for: " + ", ".join(nv_missing) + ".", ""]

@@ -334,33 +334,88 @@ def machine_info(argv):
     return info
 
 
-def transcendental_calls():
-    """{"inline"|"naive": {"<C name>|<f32|f64>": sorted libm calls other than sqrt}} of each
-    inline and naive loop of the -O2 build (objdump -dr of build/bench/loops_o2.o): which
-    warps call a transcendental function, as a renderer compiles them."""
-    obj = os.path.join(_bench_driver.ROOT, "build", "bench", "loops_o2.o")
+#: libm's transcendental functions (either precision); sqrt, fabs, fma ... are not.
+LIBM_TRANSCENDENTAL = {f + suf for f in ("sin", "cos", "sincos", "tan", "asin", "acos", "atan", "atan2", "exp",
+                                        "exp2", "expm1", "log", "log2", "log10", "log1p", "pow", "erf", "erfc",
+                                        "sinh", "cosh", "tanh", "asinh", "acosh", "atanh", "cbrt", "hypot")
+                       for suf in ("", "f")}
+
+
+def _own_transcendental():
+    """mcwarp's own elementary functions: those defined in csrc/mcwarp/impl/vmath.inl, and
+    the sin/cos polynomials (names with "sincos")."""
+    names = set()
     try:
-        text = subprocess.run(["objdump", "-dr", "--no-show-raw-insn", obj], capture_output=True,
-                              text=True, check=True).stdout
+        with open(os.path.join(_bench_driver.ROOT, "csrc", "mcwarp", "impl", "vmath.inl")) as f:
+            names |= set(re.findall(r"^static inline [^(]*MCW_FN\((\w+)\)\s*\(", f.read(), re.M))
+    except OSError:
+        pass
+    return names
+
+
+def _call_graph(obj):
+    """{function: set of called symbols} from `objdump -dr` of an object built with
+    -fno-inline -ffunction-sections (every call a relocation)."""
+    text = subprocess.run(["objdump", "-dr", "--no-show-raw-insn", obj], capture_output=True, text=True,
+                          check=True).stdout
+    graph, current = {}, None
+    for line in text.splitlines():
+        m = re.match(r"^[0-9a-f]+ <([\w.]+)>:", line)
+        if m:
+            current = graph.setdefault(m.group(1).split(".")[0], set())
+            continue
+        r = re.search(r"R_(?:X86_64_(?:PLT32|PC32)|AARCH64_(?:CALL26|JUMP26))\s+([\w.]+)", line)
+        if r and current is not None:
+            sym = r.group(1)
+            if sym.startswith(".text."):
+                sym = sym[len(".text."):]
+            if not sym.startswith("."):
+                current.add(sym.split(".")[0])
+    return graph
+
+
+def transcendental_calls():
+    """{"inline"|"naive": {"<C name>|<f32|f64>": sorted transcendental functions it reaches}}
+    for every inline and naive loop of the driver: its call graph in build/bench/loops_probe.o
+    (bench/loops.c at -O1 -fno-inline), libm's transcendental functions and mcwarp's own
+    (vmath.inl, the sincos polynomials), without the precision suffix.  None without objdump."""
+    obj = os.path.join(_bench_driver.ROOT, "build", "bench", "loops_probe.o")
+    try:
+        graph = _call_graph(obj)
     except (OSError, subprocess.CalledProcessError):
         return None
+    own = _own_transcendental()
+
+    def label(sym):
+        base = re.sub(r"_f(32|64)$", "", sym)
+        if sym in LIBM_TRANSCENDENTAL:
+            return sym
+        if base in own or "sincos" in base:
+            return base + " (mcwarp)"
+        return None
+
+    memo = {}
+
+    def reach(fn, seen):
+        if fn in memo:
+            return memo[fn]
+        out = set()
+        for callee in graph.get(fn, ()):
+            tag = label(callee)
+            if tag:
+                out.add(tag)
+            elif callee in graph and callee not in seen:
+                out |= reach(callee, seen | {callee})
+        memo[fn] = out
+        return out
+
     calls = {"inline": {}, "naive": {}}
-    current = None
-    harmless = {"sqrt", "sqrtf", "fabs", "fabsf", "copysign", "copysignf", "fma", "fmaf"}
-    for line in text.splitlines():
-        m = re.match(r"^[0-9a-f]+ <(inl|nv)_(\w+)_(f32|f64)>:", line)
+    for fn in graph:
+        m = re.match(r"^(inl|nv)_(\w+)_(f32|f64)$", fn)
         if m:
-            current = calls["inline" if m.group(1) == "inl" else "naive"].setdefault(
-                f"{m.group(2)}|{m.group(3)}", set())
-            continue
-        if re.match(r"^[0-9a-f]+ <", line):
-            current = None
-            continue
-        if current is not None:
-            r = re.search(r"R_(?:X86_64_(?:PLT32|PC32|GOTPCREL\w*)|AARCH64_(?:CALL26|JUMP26))\s+(\w+)", line)
-            if r and not r.group(1).startswith(("inl_", "mcw", "nv_", ".")) and r.group(1) not in harmless:
-                current.add(r.group(1))
-    return {kind: {k: sorted(v) for k, v in d.items()} for kind, d in calls.items()}
+            calls["inline" if m.group(1) == "inl" else "naive"][f"{m.group(2)}|{m.group(3)}"] = \
+                sorted(reach(fn, {fn}))
+    return calls
 
 
 def run(ns=QUICK_NS, *, full=False, repeats=5, target_ms=2.0, only=None, threads=None, pointsets=True,
