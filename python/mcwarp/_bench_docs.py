@@ -204,7 +204,7 @@ def peer_rows(res):
 
 def _pts_ratio(p, stat):
     key = "_min" if stat == "ns_min" else ""
-    a, b = p.get("mcwarp_ms" + key), p.get("scipy_ms" + key)
+    a, b = p.get("mcwarp_ms" + key), p.get("peer_ms" + key, p.get("scipy_ms" + key))
     return None if a is None or not b else a / b
 
 
@@ -252,8 +252,9 @@ def write(res, path, png=True):
     tr, f64, nv, inl = target_rows(t), f64_rows(t), naive_rows(t), inline_rows(t)
     pn1, pbig, pr = python_n1_rows(t), python_big_rows(t), peer_rows(res)
     pts = [dict(p, ratio=_pts_ratio(p, t.stat)) for p in res.get("pointsets", [])]
+    judged = [p for p in pts if p.get("judged", True)]
     pts_ok = _group([(p["case"], p["ratio"], None if p["ratio"] is None else p["ratio"] <= 1.0)
-                     for p in pts], 2)
+                     for p in judged], 2)
 
     def part(rows, kinds, limit_stems):
         sel = [r for r in rows if r[1] in kinds and (limit_stems is None or any(r[0] == n for s in limit_stems
@@ -281,8 +282,9 @@ def write(res, path, png=True):
                                                             if nv_missing else "")),
                   ("inline forward maps at -O2 and -O3 -march=native: <= naive, <= 1.5x kernel (N=1e5)",
                    _verdict(inl_ok), f"{sum(1 for r in inl if r[-1] == '**FAIL**')} of {len(inl)} fail"),
-                  ("point sets at least as fast as scipy.stats.qmc (same n, d)", _verdict(pts_ok),
-                   _worst([(p["case"], p["ratio"]) for p in pts], 1)),
+                  ("point sets (stratified, Latin hypercube, Sobol, Halton) at least as fast as "
+                   "scipy.stats.qmc (same n, d)", _verdict(pts_ok),
+                   _worst([(p["case"], p["ratio"]) for p in judged], 1)),
                   ("Python N=1: whole call < 1.0 us (no parameters) / < 1.5 us (parameters)",
                    _verdict(_group(pn1, 6)), _worst(pn1, 2)),
                   ("Python N=1e6: within 1.05x of the C kernel", _verdict(_group(pbig, 5)), _worst(pbig, 4)),
@@ -381,13 +383,18 @@ def write(res, path, png=True):
 
     lines += ["## Point sets vs scipy.stats.qmc", "",
               "Whole calls (construction and scrambling included on both sides), milliseconds, "
-              "interleaved. Cases from mcwarp._bench_points when present.", "",
+              "interleaved; the cases are mcwarp._bench_points' (the peer in brackets: scipy.stats.qmc, "
+              "or the numpy formula of a set scipy lacks; cmj and pmj02 against plain `rng.random`, the "
+              "cost floor of any random set, are shown but not judged). The quick run keeps d <= 8; "
+              "`--full` runs every case.", "",
               f"Command: `{cmd}` (`pointsets` in bench/results.json).", "",
-              _table(["case", "mcwarp ms", "spread", "scipy ms", "spread", "mcwarp / scipy", "verdict (<= 1)"],
+              _table(["case", "mcwarp ms", "spread", "peer ms", "spread", "mcwarp / peer", "verdict (<= 1)"],
                      [(p["case"], p["mcwarp_ms"], f"{_f(p['mcwarp_ms_min'])}-{_f(p['mcwarp_ms_max'])}",
-                       p.get("scipy_ms"),
-                       f"{_f(p.get('scipy_ms_min'))}-{_f(p.get('scipy_ms_max'))}" if "scipy_ms" in p else "-",
-                       p["ratio"], _verdict(None if p["ratio"] is None else p["ratio"] <= 1.0))
+                       p.get("peer_ms", p.get("scipy_ms")),
+                       f"{_f(p.get('peer_ms_min'))}-{_f(p.get('peer_ms_max'))}" if "peer_ms" in p else "-",
+                       p["ratio"],
+                       "not judged" if not p.get("judged", True) else
+                       _verdict(None if p["ratio"] is None else p["ratio"] <= 1.0))
                       for p in pts]) if pts else "Not measured in this run.", ""]
 
     # thread scaling

@@ -37,6 +37,7 @@ import re
 import subprocess
 import sys
 import time
+import warnings
 
 import numpy as np
 
@@ -273,23 +274,29 @@ def pointset_cases():
 
 
 def measure_pointsets(repeats, target, small=False):
+    """Point sets against their peer (scipy.stats.qmc, or the numpy formula the case names),
+    interleaved; `small` (the quick run) keeps d <= 8."""
     rows = []
     for name, ours, theirs, n, d in pointset_cases():
-        if small and n > 2**16:
+        if small and d > 8:
             continue
         timers = {"mcwarp": lambda k, f=ours: _py_loop(f)(k)}
         if theirs is not None:
-            timers["scipy"] = lambda k, f=theirs: _py_loop(f)(k)
-        st = time_interleaved(timers, n, repeats, target)
-        row = {"case": name, "n": n, "d": d,
+            timers["peer"] = lambda k, f=theirs: _py_loop(f)(k)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # scipy warns on n not a power of 2 (Sobol')
+            st = time_interleaved(timers, n, repeats, target)
+        m = int(round(math.log2(n)))
+        label = f"{name} n=2^{m} d={d}" if 2**m == n else f"{name} n={n} d={d}"
+        row = {"case": label, "n": n, "d": d,
+               # the Done-when line: scipy.stats.qmc, or the numpy formula of a set scipy lacks
+               "judged": "scipy" in name or name.startswith(("stratified", "jittered")),
                "mcwarp_ms": st["mcwarp"]["ns_median"] * n * 1e-6,
                "mcwarp_ms_min": st["mcwarp"]["ns_min"] * n * 1e-6,
                "mcwarp_ms_max": st["mcwarp"]["ns_max"] * n * 1e-6}
-        if "scipy" in st:
-            row.update(scipy_ms=st["scipy"]["ns_median"] * n * 1e-6,
-                       scipy_ms_min=st["scipy"]["ns_min"] * n * 1e-6,
-                       scipy_ms_max=st["scipy"]["ns_max"] * n * 1e-6)
-            row["mcwarp_over_scipy"] = row["mcwarp_ms"] / row["scipy_ms"]
+        if "peer" in st:
+            row.update(peer_ms=st["peer"]["ns_median"] * n * 1e-6, peer_ms_min=st["peer"]["ns_min"] * n * 1e-6,
+                       peer_ms_max=st["peer"]["ns_max"] * n * 1e-6)
         rows.append(row)
     return rows
 
@@ -442,8 +449,7 @@ def run(ns=QUICK_NS, *, full=False, repeats=5, target_ms=2.0, only=None, threads
             meta.setdefault(f"{case['name']}|{case['dtype']}", {}).update(m)
         if progress:
             progress(i + 1, len(work), case, n, time.time() - t0)
-    points = measure_pointsets(max(3, repeats), target_ms * 1e-3, small=not full and only is not None) \
-        if pointsets else []
+    points = measure_pointsets(max(3, repeats), target_ms * 1e-3, small=not full) if pointsets else []
     return {"rows": rows, "pointsets": points, "meta": meta,
             "cases": [{k: c[k] for k in ("name", "kind", "stem", "dtype", "dim_in", "dim_out", "naive")}
                       for c in driver.cases],
