@@ -49,8 +49,9 @@ def test_every_entry_in_both_precisions_with_every_variant(tiny):
         if n == 64:
             assert {"np_copy", "np_copy_ref"} <= vs
     # the Python call and the driver's kernel are the same code: the same bits
-    same = [m["python_same_bits"] for m in tiny["meta"].values()]
-    assert len(same) == len(names) and all(same)
+    differ = sorted(k for k, m in tiny["meta"].items() if not m["python_same_bits"])
+    assert len(tiny["meta"]) == len(names)
+    assert not differ, f"Python and the C driver differ (a stale extension? make all): {differ[:5]}"
 
 
 def test_transcendental_calls_are_read_from_the_object(tiny):
