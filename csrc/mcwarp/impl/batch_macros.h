@@ -160,11 +160,16 @@
 #define MCW__ISA_VARIANTS(V, args)                                                           \
     V(_portable, MCW__NOINLINE, args) V(_avx2, MCW__NOINLINE MCW__ATTR_AVX2, args)           \
     V(_avx512, MCW__NOINLINE MCW__ATTR_AVX512, args)
+/* A block function inlines everything it calls (flatten): the scalar body with its
+ * elementary functions must sit in the loop for the loop to vectorise, whatever the
+ * compiler's inlining limits. */
+#define MCW__BLOCK_ATTR MCW__FLATTEN
 #define MCW__PICK(fname)                                                                     \
     (isa == MCW_ISA_AVX512 ? MCW__CAT(fname, _blk_avx512)                                    \
                            : isa == MCW_ISA_AVX2 ? MCW__CAT(fname, _blk_avx2)                \
                                                  : MCW__CAT(fname, _blk_portable))
 #else
+#define MCW__BLOCK_ATTR MCW__FLATTEN
 #define MCW__DISPATCH 0
 #define MCW__ISA_VARIANTS(V, args) V(_portable, MCW__NOINLINE, args)
 #define MCW__PICK(fname) MCW__CAT(fname, _blk_portable)
@@ -186,7 +191,9 @@
 #if defined(__GNUC__) || defined(__clang__)
 #define MCW__NOINLINE __attribute__((noinline))
 #define MCW__UNUSED __attribute__((unused))
+#define MCW__FLATTEN __attribute__((flatten))
 #else
+#define MCW__FLATTEN
 #define MCW__UNUSED
 #define MCW__NOINLINE
 #endif
@@ -196,7 +203,7 @@
 #define MCW__CALL(macro, args) macro args
 #define MCW__BLOCKFN(sfx, attr, args) MCW__CALL(MCW__BLOCKFN_, (sfx, attr, MCW__STRIP args))
 #define MCW__BLOCKFN_(sfx, attr, fname, dim_a, dim_b, params, scalar, bad)                   \
-    static attr int MCW__CAT(fname, MCW__CAT(_blk, sfx))(size_t m, const MCW_T *src,          \
+    static MCW__BLOCK_ATTR attr int MCW__CAT(fname, MCW__CAT(_blk, sfx))(size_t m, const MCW_T *src, \
                                                         MCW_T *dst,                          \
                                                         int stream params(MCW__PVDECL)) {     \
         size_t j;                                                                            \

@@ -332,7 +332,9 @@ static inline MCW_T MCW_FN(mcw_interval_to_exponential)(MCW_T u, MCW_T rate, MCW
     MCW_T v = MCW_FN(mcw__clamp_open)(u);
     MCW_T a = r * x_max;
     MCW_T ve = v * MCW_EXPM1(-a);
-    MCW_T l = ve > MCW_R(-0.5) ? MCW_LOG1P(ve) : MCW_LOG((1 - v) + v * MCW_EXP(-a));
+    /* both logarithms are evaluated and one selected (no branch: the batch loop vectorises) */
+    MCW_T l1 = MCW_LOG1P(ve), l2 = MCW_LOG((1 - v) + v * MCW_EXP(-a));
+    MCW_T l = ve > MCW_R(-0.5) ? l1 : l2;
     MCW_T x = MCW_R(0.0) - l / r;
     return x > x_max ? x_max : x;
 }
