@@ -313,7 +313,7 @@ static inline int MCW_FN(mcw__param_x_max)(MCW_T in, MCW_T *out) {
 
 /* rate itself if (rate, x_max) are valid, else NaN (so every function gives NaN). */
 static inline MCW_T MCW_FN(mcw__exp_rate)(MCW_T rate, MCW_T x_max) {
-    return rate > 0 && isfinite(rate) && x_max > 0 ? rate : MCW_NAN;
+    return rate > 0 && rate < (MCW_T)HUGE_VAL && x_max > 0 ? rate : MCW_NAN;
 }
 
 /** Point of [0, x_max] from the exponential density rate e^(-rate x), truncated at x_max
