@@ -8,11 +8,17 @@ output and maps status codes to exceptions.
 """
 from __future__ import annotations
 
+import concurrent.futures
+import contextlib
 import dataclasses
 import inspect
 import math
 import numbers
 import operator
+import os
+import threading
+import types
+from time import perf_counter as _perf_counter
 
 import numpy as np
 
@@ -229,15 +235,215 @@ def _make_function(warp, kind):
     return function
 
 
+def _cpu_count():
+    """The CPUs this process may run on (its affinity mask where the OS has one)."""
+    count = getattr(os, "process_cpu_count", None)
+    if count is not None:
+        n = count()
+    elif hasattr(os, "sched_getaffinity"):
+        n = len(os.sched_getaffinity(0))
+    else:
+        n = os.cpu_count()
+    return max(1, n or 1)
+
+
+#: Private knobs of ``threads=``: ``min_chunk``, the fewest points one piece gets (a split
+#: into smaller pieces costs more than it saves); ``pieces_per_thread``, how many pieces a
+#: batch is cut into per thread (1: one static piece each); for ``threads=None``:
+#: ``auto_min``, the fewest points for which threads are considered at all, and
+#: ``auto_seconds``, the one-thread time of the rest of the batch (estimated from the first
+#: ``min_chunk`` points) from which it is split over every core.  Tests lower them
+#: (``_chunking``) so that splits of a few points are exercised; the values are measured
+#: (README, "Python": a pool worker takes some 0.05-0.15 ms to start on this VM).
+_TUNING = types.SimpleNamespace(min_chunk=16384, pieces_per_thread=4, auto_min=65536,
+                                auto_seconds=5e-4)
+
+
+@contextlib.contextmanager
+def _chunking(**knobs):
+    """Temporarily change the knobs of ``_TUNING`` (tests and benchmarks):
+    ``with _chunking(min_chunk=1): ...``."""
+    old = vars(_TUNING).copy()
+    unknown = set(knobs) - set(old)
+    if unknown:
+        raise TypeError(f"_chunking: no knob {sorted(unknown)}")
+    vars(_TUNING).update(knobs)
+    try:
+        yield _TUNING
+    finally:
+        vars(_TUNING).update(old)
+
+
+_POOL = None
+_POOL_LOCK = threading.Lock()
+
+
+def _pool():
+    """The module's thread pool, created at first use with one worker per CPU."""
+    global _POOL
+    pool = _POOL
+    if pool is None:
+        with _POOL_LOCK:
+            if _POOL is None:
+                _POOL = concurrent.futures.ThreadPoolExecutor(max_workers=_cpu_count(),
+                                                              thread_name_prefix="mcwarp")
+            pool = _POOL
+    return pool
+
+
+def _forget_pool():
+    # a forked child has none of its parent's threads: it makes a pool of its own
+    global _POOL, _POOL_LOCK
+    _POOL, _POOL_LOCK = None, threading.Lock()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_pool)
+
+
+def _threads_arg(threads, fname):
+    """``threads=`` as a count of threads wanted: 0 = every core, -1 = by size (None)."""
+    if threads is None:
+        return -1
+    if isinstance(threads, str):
+        if threads == "auto":
+            return 0
+    elif not isinstance(threads, (bool, np.bool_)):
+        try:
+            k = operator.index(threads)
+        except TypeError:
+            pass
+        else:
+            if k >= 0:
+                return k
+    raise ValueError(f"{fname}: threads must be None, 'auto' or an integer >= 0 (0: every core), "
+                     f"got {threads!r}")
+
+
+def _thread_count(wanted, n):
+    """How many threads an explicit ``threads=`` runs n points on (each thread gets at
+    least min_chunk points)."""
+    if wanted == 1 or n < 2:
+        return 1
+    if wanted == 0:
+        wanted = _cpu_count()
+    return max(1, min(wanted, n // max(1, _TUNING.min_chunk)))
+
+
+def _join(futures):
+    """Wait for every pool task, whatever happens (they write into arrays this call owns)."""
+    for f in futures:
+        f.cancel()  # not started: it never will be
+        while not f.done():
+            try:
+                concurrent.futures.wait([f])
+            except BaseException:  # e.g. a second KeyboardInterrupt: keep waiting
+                pass
+
+
+def _pieces(n, threads):
+    """Bounds of the contiguous pieces a batch of n points is cut into for ``threads``
+    threads: ``pieces_per_thread`` each, none below ``min_chunk`` points (and at least one
+    per thread)."""
+    count = min(threads * _TUNING.pieces_per_thread, n // max(1, _TUNING.min_chunk))
+    count = max(threads, count)
+    return [n * i // count for i in range(count + 1)]
+
+
+def _run_pieces(kernel, threads, n, pa, cargs, po, dim_a, dim_b):
+    """Run ``kernel`` over n points (``pa`` in, ``po`` out: cdata pointers) on ``threads``
+    threads: the calling one and threads - 1 of the pool.  The points are cut into a few
+    contiguous pieces per thread, which every thread takes in turn until none is left, so
+    a thread that starts late (a pool worker waking up, a core busy with another process)
+    takes fewer of them, and a task that has not started when the pieces are done is
+    cancelled: the call is never much slower than one thread.  The status is the first
+    piece's (in point order) that is not MCW_OK: parameters are checked by every piece
+    alike, so this is the status of one call over all the points."""
+    bounds = _pieces(n, threads)
+    status = [lib.MCW_OK] * (len(bounds) - 1)
+    order = iter(range(len(bounds) - 1))  # next() on it is atomic under the GIL
+
+    def work():
+        for i in order:
+            lo = bounds[i]
+            status[i] = kernel(bounds[i + 1] - lo, pa + lo * dim_a, *cargs, po + lo * dim_b)
+
+    pool = _pool()
+    futures = []
+    try:
+        futures = [pool.submit(work) for _ in range(threads - 1)]
+        work()
+        for f in futures:
+            if not f.cancel():  # a task no worker has started yet has nothing left to do
+                f.result()
+    finally:
+        _join(futures)
+    return next((s for s in status if s != lib.MCW_OK), lib.MCW_OK)
+
+
+def _run_auto(kernel, n, pa, cargs, po, dim_a, dim_b):
+    """``threads=None`` for n >= auto_min points: time the kernel on the first min_chunk
+    points (at most n / 16), and split the rest over every core only if it would take
+    at least auto_seconds on one thread; otherwise finish in this thread.  Kernels differ
+    some 20x in cost per point, so the time, not the size, says whether threads pay."""
+    cores = _cpu_count()
+    probe = max(1, min(_TUNING.min_chunk, n // 16))
+    t0 = _perf_counter()
+    first = kernel(probe, pa, *cargs, po)
+    elapsed = _perf_counter() - t0
+    rest = n - probe
+    if first not in (lib.MCW_OK, lib.MCW_ERR_INPUT) or rest == 0:
+        return first  # a bad parameter: every piece would say the same
+    pa, po = pa + probe * dim_a, po + probe * dim_b
+    if cores > 1 and elapsed * rest >= _TUNING.auto_seconds * probe:
+        status = _run_pieces(kernel, min(cores, max(1, rest // max(1, _TUNING.min_chunk))),
+                             rest, pa, cargs, po, dim_a, dim_b)
+    else:
+        status = kernel(rest, pa, *cargs, po)
+    return first if first != lib.MCW_OK else status
+
+
+def _frozen(value):
+    """True for values that cannot change after the call (floats, ints, tuples of them):
+    their C conversion can be remembered by identity."""
+    t = type(value)
+    if t is float or t is int:
+        return True
+    return t is tuple and all(_frozen(v) for v in value)
+
+
+def _remember(cache, value, cvalue, keep):
+    if len(cache) >= 64:
+        cache.clear()
+    cache[id(value)] = (value, cvalue, keep)  # holding value keeps its id unique
+
+
+_ARRAY_CTYPES = {dt: ctype + "[]" for dt, (_, ctype) in _TAGS.items()}
+
+
 def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
     """A generated numpy function over the batch kernels ``mcw_<pyname>_<f32|f64>_n``:
-    points of shape (..., dim_a) in, (..., dim_b) out (dim 1: no trailing axis)."""
+    points of shape (..., dim_a) in, (..., dim_b) out (dim 1: no trailing axis).
+
+    The function has two paths.  The fast one is generated code for the common call: a
+    C-contiguous float32/float64 ndarray of native byte order (decided by dtype identity),
+    no ``out``/``dtype``/``threads``, scalar parameters given as Python or numpy floats or
+    ints, vector parameters as ndarrays of the input's dtype and exact shape, or as a
+    float/tuple already converted once (remembered by identity: such values are immutable).
+    It does no numpy pass over the data (C checks the points and the parameters) and
+    allocates only the result.  Everything else, and every error message, is the slow
+    path's (``implementation``); a non-OK status of the fast path is reported with the same
+    messages."""
     if bad is None:
         bad = _bad_x(argname)
     kernels = {dt: getattr(lib, f"mcw_{pyname}_{tag}_n") for dt, (tag, _) in _TAGS.items()}
-    ctypes = {dt: ctype for dt, (_, ctype) in _TAGS.items()}
+    caches = {dt: tuple({} for _ in params) for dt in _TAGS}
 
-    def implementation(x, args, out, dtype):
+    def fail(status, x, args):
+        raise_status(status, pyname, params, args, lambda: bad(x))
+
+    def implementation(x, args, out, dtype, threads):
+        wanted = _threads_arg(threads, pyname)
         a = as_real_array(x, argname, pyname, dtype)
         if dim_a == 1:  # 1-D points: every element is one point, like a ufunc
             lead = a.shape
@@ -247,23 +453,38 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
             lead = a.shape[:-1]
         shape = lead if dim_b == 1 else lead + (dim_b,)
         res = check_out(out, shape, a.dtype, pyname)
-        ctype = ctypes[a.dtype]
+        ctype = _TAGS[a.dtype][1]
+        cache = caches[a.dtype]
         cargs, keep = [], []
-        for p, v in zip(params, args):
+        for i, (p, v) in enumerate(zip(params, args)):
             c, k = _param_value(p, v, pyname, a.dtype, ctype)
+            if k is not None and _frozen(v):
+                _remember(cache[i], v, c, k)
             cargs.append(c)
             keep.append(k)
         n = a.size // dim_a
-        status = kernels[a.dtype](
-            n,
-            ffi.cast(ctype + " *", ffi.from_buffer(a)),
-            *cargs,
-            ffi.cast(ctype + " *", ffi.from_buffer(res, require_writable=True)),
-        )
+        actype = _ARRAY_CTYPES[a.dtype]
+        kernel = kernels[a.dtype]
+        pa = ffi.from_buffer(actype, a)
+        po = ffi.from_buffer(actype, res, require_writable=True)
+        if wanted < 0:
+            status = (kernel(n, pa, *cargs, po) if n < _TUNING.auto_min else
+                      _run_auto(kernel, n, pa, cargs, po, dim_a, dim_b))
+        else:
+            nthreads = _thread_count(wanted, n)
+            status = (kernel(n, pa, *cargs, po) if nthreads == 1 else
+                      _run_pieces(kernel, nthreads, n, pa, cargs, po, dim_a, dim_b))
         raise_status(status, pyname, params, args, lambda: bad(a))
         return res
 
-    namespace = {"_implementation": implementation}
+    f32, f64 = np.dtype(np.float32), np.dtype(np.float64)
+    namespace = {"_slow": implementation, "_fail": fail, "_ndarray": np.ndarray,
+                 "_empty": np.empty, "_fb": ffi.from_buffer, "_id": id, "_npf64": np.float64,
+                 "_F32": f32, "_F64": f64, "_K32": kernels[f32], "_K64": kernels[f64],
+                 "_C32": caches[f32], "_C64": caches[f64], "_TUNING": _TUNING,
+                 "_T32": ffi.typeof("float[]"), "_T64": ffi.typeof("double[]"),
+                 "_auto": _run_auto}
+    assert lib.MCW_OK == 0
     plist = []
     for i, p in enumerate(params):
         if p.default is _NO_DEFAULT:
@@ -272,14 +493,100 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
             namespace[f"_default_{i}"] = p.default
             plist.append(f"{p.name}=_default_{i}")
     names = "".join(f"{p.name}, " for p in params)
-    source = (f"def {pyname}({argname}, {''.join(q + ', ' for q in plist)}*, out=None, dtype=None):\n"
-              f"    return _implementation({argname}, ({names}), out, dtype)\n")
+    x = argname
+    conds = ["_k is not None"]
+    for p in params:
+        if p.size == 1:
+            conds.append(f"(type({p.name}) is float or type({p.name}) is int "
+                         f"or type({p.name}) is _npf64)")
+    # the points: the usual rank (a list of points) first, then any leading shape; a 0-d
+    # input goes to the slow path (its as_real_array makes it shape (1,), as it always did)
+    if dim_a == 1:
+        usual = ("len(_s) == 1", "_s[0]", "_s" if dim_b == 1 else f"(_n, {dim_b})")
+        other = ("_s", f"{x}.size", "_s" if dim_b == 1 else f"_s + ({dim_b},)")
+    else:
+        usual = (f"len(_s) == 2 and _s[1] == {dim_a}", "_s[0]",
+                 "(_n,)" if dim_b == 1 else "_s" if dim_b == dim_a else f"(_n, {dim_b})")
+        other = (f"_s and _s[-1] == {dim_a}", f"{x}.size // {dim_a}",
+                 "_s[:-1]" if dim_b == 1 else "_s" if dim_b == dim_a else f"_s[:-1] + ({dim_b},)")
+    lines = [
+        f"def {pyname}({x}, {''.join(q + ', ' for q in plist)}*, out=None, dtype=None, threads=None):",
+        f"    if type({x}) is _ndarray and out is None and dtype is None and threads is None:",
+        f"        _dt = {x}.dtype",
+        "        if _dt is _F64:",
+        "            _k = _K64; _ct = _T64; _cs = _C64",
+        "        elif _dt is _F32:",
+        "            _k = _K32; _ct = _T32; _cs = _C32",
+        "        else:",
+        "            _k = None",
+        f"        _s = {x}.shape",
+        f"        if {usual[0]}:",
+        f"            _n = {usual[1]}; _os = {usual[2]}",
+        f"        elif {other[0]}:",
+        f"            _n = {other[1]}; _os = {other[2]}",
+        "        else:",
+        "            _k = None",
+        f"        if {' and '.join(conds)}:",
+        "            try:",
+    ]
+    cargs = []
+    for i, p in enumerate(params):
+        if p.size == 1:
+            cargs.append(p.name)
+            continue
+        cargs.append(f"_v{i}")
+        lines += [
+            f"                if type({p.name}) is _ndarray:",
+            f"                    if {p.name}.dtype is _dt and {p.name}.shape == {p.shape!r}:",
+            f"                        _v{i} = _fb(_ct, {p.name})",
+            "                    else:",
+            "                        _k = None",
+            "                else:",
+            f"                    _e = _cs[{i}].get(_id({p.name}))",
+            f"                    if _e is not None and _e[0] is {p.name}:",
+            f"                        _v{i} = _e[1]",
+            "                    else:",
+            "                        _k = None",
+        ]
+    pad = "    " if len(cargs) > sum(p.size == 1 for p in params) else ""
+    if pad:  # a vector parameter may have sent the call to the slow path
+        lines.append("                if _k is not None:")
+    lines += [
+        f"                {pad}_a = _fb(_ct, {x})",
+        f"                {pad}_r = _empty(_os, _dt)",
+        f"                {pad}_o = _fb(_ct, _r)",
+        "            except ValueError:  # not C-contiguous",
+        "                _k = None",
+        "            if _k is not None:",
+        "                if _n < _TUNING.auto_min:",
+        f"                    _st = _k(_n, _a, {''.join(c + ', ' for c in cargs)}_o)",
+        "                else:",
+        f"                    _st = _auto(_k, _n, _a, ({''.join(c + ', ' for c in cargs)}), _o, {dim_a}, {dim_b})",
+        "                if _st == 0:",
+        "                    return _r",
+        f"                _fail(_st, {x}, ({names}))",
+        f"    return _slow({x}, ({names}), out, dtype, threads)",
+    ]
+    source = "\n".join(lines) + "\n"
     exec(compile(source, f"<mcwarp generated {pyname}>", "exec"), namespace)
     function = namespace[pyname]
     function.__qualname__ = pyname
     function.__module__ = "mcwarp"
+    function._source = source
     function.c_names = tuple(f"mcw_{pyname}_{tag}{suf}" for tag in ("f32", "f64") for suf in ("", "_n"))
     return function
+
+
+_THREADS_DOC = (
+    "threads : None, 'auto' or int, optional",
+    "    Run on this many threads: the calling one and a module pool take contiguous pieces",
+    "    of the points (0 or 'auto': one per core).  None: one thread, unless the batch has",
+    f"    at least {_TUNING.auto_min:,} points and its first {_TUNING.min_chunk:,} took long "
+    "enough that the rest",
+    f"    would take {_TUNING.auto_seconds * 1e3:g} ms or more: then one per core.  "
+    "The C kernels release the GIL; the",
+    "    result is the same bits for any number of threads.",
+)
 
 
 def _point_name(warp):
@@ -345,6 +652,7 @@ def _docstring(warp, kind, pyname, argname, dim_a, dim_b):
         "    Output array of the right shape and dtype, C-contiguous; returned.",
         "dtype : {float32, float64}, optional",
         "    Compute in this precision instead of the input's.",
+        *_THREADS_DOC,
         "",
         "Returns",
         "-------",
@@ -427,6 +735,7 @@ def _function_docstring(f):
               "    Output array of shape (...) and the input's dtype, C-contiguous; returned.",
               "dtype : {float32, float64}, optional",
               "    Compute in this precision instead of the input's.",
+              *_THREADS_DOC,
               "", "Returns", "-------", "ndarray, shape (...), the dtype of the input",
               "", "Raises", "------",
               "ValueError if a point is not finite or a parameter is out of range.",
