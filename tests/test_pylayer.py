@@ -122,7 +122,7 @@ def test_fast_and_slow_paths_give_the_same_bits(entry):
             with slow_calls(fn) as calls:
                 fast = fn(x, *params)
                 fast_arrays = fn(x, *_as_arrays(params, dtype))
-            if dim == 1 and lead == ():  # a 0-d array: the slow path, which returns shape (1,)
+            if x.ndim == 0:  # a 0-d array: the slow path, which returns shape (1,)
                 assert len(calls) == 2 and ref.shape == (1,)
             else:
                 assert not calls, f"{name}: the common call did not take the fast path"
@@ -438,3 +438,18 @@ def test_a_forked_child_makes_its_own_pool():
     """)
     proc = subprocess.run([sys.executable, "-c", code], timeout=60, capture_output=True, text=True)
     assert proc.returncode == 0, proc.stderr
+
+
+def test_equal_but_distinct_dtype_objects():
+    """Arrays whose dtype equals float32/float64 without being numpy's canonical object
+    (ctypes buffers, '<f4' on a little-endian machine) give the same result, typed with the
+    canonical dtype (they take the fast path since the bench found them on the slow one)."""
+    import ctypes
+    for ctype, dt in ((ctypes.c_float, np.float32), (ctypes.c_double, np.float64)):
+        buf = (ctype * 14)()
+        x = np.ctypeslib.as_array(buf).reshape(7, 2)
+        x[...] = np.random.default_rng(5).random((7, 2))
+        got = mcwarp.square_to_cosine_hemisphere(x)
+        want = mcwarp.square_to_cosine_hemisphere(np.array(x, dtype=dt))
+        assert got.dtype is np.dtype(dt)
+        assert np.isfinite(got).all() and got.tobytes() == want.tobytes()

@@ -517,6 +517,11 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
         "            _k = _K64; _ct = _T64; _cs = _C64",
         "        elif _dt is _F32:",
         "            _k = _K32; _ct = _T32; _cs = _C32",
+        # an equal but distinct dtype object (e.g. '<f4' from ctypes or frombuffer)
+        "        elif _dt == _F64:",
+        "            _dt = _F64; _k = _K64; _ct = _T64; _cs = _C64",
+        "        elif _dt == _F32:",
+        "            _dt = _F32; _k = _K32; _ct = _T32; _cs = _C32",
         "        else:",
         "            _k = None",
         f"        _s = {x}.shape",
