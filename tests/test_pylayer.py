@@ -453,3 +453,20 @@ def test_equal_but_distinct_dtype_objects():
         want = mcwarp.square_to_cosine_hemisphere(np.array(x, dtype=dt))
         assert got.dtype is np.dtype(dt)
         assert np.isfinite(got).all() and got.tobytes() == want.tobytes()
+
+
+def test_out_takes_the_fast_path_and_is_checked():
+    """out= of the right dtype and shape is written in place on the fast path; a wrong,
+    read-only or non-contiguous out goes to the slow path and its error."""
+    fn = mcwarp.square_to_cosine_hemisphere
+    u = np.random.default_rng(2).random((5, 2))
+    out = np.empty((5, 3))
+    with slow_calls(fn) as calls:
+        got = fn(u, out=out)
+    assert got is out and not calls and out.tobytes() == fn(u).tobytes()
+    ro = np.empty((5, 3))
+    ro.flags.writeable = False
+    for bad, err in ((np.empty((5, 3), np.float32), TypeError), (np.empty((4, 3)), ValueError),
+                     (ro, ValueError), (np.empty((5, 6))[:, ::2], ValueError)):
+        with pytest.raises(err, match="out must"):
+            fn(u, out=bad)

@@ -511,7 +511,8 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
                  "_s[:-1]" if dim_b == 1 else "_s" if dim_b == dim_a else f"_s[:-1] + ({dim_b},)")
     lines = [
         f"def {pyname}({x}, {''.join(q + ', ' for q in plist)}*, out=None, dtype=None, threads=None):",
-        f"    if type({x}) is _ndarray and out is None and dtype is None and threads is None:",
+        f"    if type({x}) is _ndarray and (out is None or type(out) is _ndarray) and dtype is None "
+        "and threads is None:",
         f"        _dt = {x}.dtype",
         "        if _dt is _F64:",
         "            _k = _K64; _ct = _T64; _cs = _C64",
@@ -558,9 +559,14 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
         lines.append("                if _k is not None:")
     lines += [
         f"                {pad}_a = _fb(_ct, {x})",
-        f"                {pad}_r = _empty(_os, _dt)",
+        f"                {pad}if out is None:",
+        f"                {pad}    _r = _empty(_os, _dt)",
+        f"                {pad}elif out.dtype is _dt and out.shape == _os and out.flags.writeable:",
+        f"                {pad}    _r = out  # (a non-contiguous out makes from_buffer raise)",
+        f"                {pad}else:",
+        f"                {pad}    raise ValueError  # the slow path says what is wrong",
         f"                {pad}_o = _fb(_ct, _r)",
-        "            except ValueError:  # not C-contiguous",
+        "            except ValueError:  # not C-contiguous, or an out= the slow path refuses",
         "                _k = None",
         "            if _k is not None:",
         "                if _n < _TUNING.auto_min:",
