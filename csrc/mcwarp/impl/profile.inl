@@ -313,7 +313,7 @@ static inline int MCW_FN(mcw__param_x_max)(MCW_T in, MCW_T *out) {
 
 /* rate itself if (rate, x_max) are valid, else NaN (so every function gives NaN). */
 static inline MCW_T MCW_FN(mcw__exp_rate)(MCW_T rate, MCW_T x_max) {
-    return rate > 0 && isfinite(rate) && x_max > 0 ? rate : MCW_NAN;
+    return rate > 0 && rate < (MCW_T)HUGE_VAL && x_max > 0 ? rate : MCW_NAN;
 }
 
 /** Point of [0, x_max] from the exponential density rate e^(-rate x), truncated at x_max
@@ -332,7 +332,9 @@ static inline MCW_T MCW_FN(mcw_interval_to_exponential)(MCW_T u, MCW_T rate, MCW
     MCW_T v = MCW_FN(mcw__clamp_open)(u);
     MCW_T a = r * x_max;
     MCW_T ve = v * MCW_EXPM1(-a);
-    MCW_T l = ve > MCW_R(-0.5) ? MCW_LOG1P(ve) : MCW_LOG((1 - v) + v * MCW_EXP(-a));
+    /* both logarithms are evaluated and one selected (no branch: the batch loop vectorises) */
+    MCW_T l1 = MCW_LOG1P(ve), l2 = MCW_LOG((1 - v) + v * MCW_EXP(-a));
+    MCW_T l = ve > MCW_R(-0.5) ? l1 : l2;
     MCW_T x = MCW_R(0.0) - l / r;
     return x > x_max ? x_max : x;
 }
