@@ -139,7 +139,7 @@ BENCH_ARGS ?=
 $(BENCH)/obj/%.o: csrc/%.c $(HEADERS)
 	@mkdir -p $(@D)
 	$(CC) $(CWARN) $(CFLAGS_FP) -fPIC -Icsrc -c $< -o $@
-$(BENCH)/loops_%.o: bench/loops.c bench/naive.h bench/params.h $(HEADERS)
+$(BENCH)/loops_%.o: bench/loops.c bench/loops_prec.h bench/naive.h bench/params.h $(HEADERS)
 	@mkdir -p $(@D)
 	$(CC) $(BENCH_WARN) $(BENCH_LOOP_FLAGS_$*) -fPIC -DMCWB_TAG=$* -Icsrc -c $< -o $@
 $(BENCH)/bench.o: bench/bench.c bench/params.h $(HEADERS)

@@ -82,36 +82,9 @@
 #define MCWB_NAIVE_ROW(name) {#name, MCW_PREC, MCW_FN(nv_##name)},
 
 #define MCW_PREC 32
-#include "mcwarp/impl/prec_begin.h"
-MCW_PARAMS(MCWB_PSTATIC)
-MCW_REGISTRY(MCWB_INLINE_WARP)
-MCW_FUNCTIONS(MCWB_INLINE_FUNC)
-#include "naive.h"
-static int MCW_FN(init)(void) {
-    int bad = 0;
-    MCW_PARAMS(MCWB_PINIT)
-    MCW_FN(nv_init)();
-    return bad;
-}
-static const mcwb_loop MCW_FN(inline_rows)[] = {MCW_REGISTRY(MCWB_WARP_ROWS) MCW_FUNCTIONS(MCWB_FUNC_ROWS)};
-static const mcwb_loop MCW_FN(naive_rows)[] = {NAIVE_LIST(MCWB_NAIVE_ROW)};
-#include "mcwarp/impl/prec_end.h"
-
+#include "loops_prec.h"
 #define MCW_PREC 64
-#include "mcwarp/impl/prec_begin.h"
-MCW_PARAMS(MCWB_PSTATIC)
-MCW_REGISTRY(MCWB_INLINE_WARP)
-MCW_FUNCTIONS(MCWB_INLINE_FUNC)
-#include "naive.h"
-static int MCW_FN(init)(void) {
-    int bad = 0;
-    MCW_PARAMS(MCWB_PINIT)
-    MCW_FN(nv_init)();
-    return bad;
-}
-static const mcwb_loop MCW_FN(inline_rows)[] = {MCW_REGISTRY(MCWB_WARP_ROWS) MCW_FUNCTIONS(MCWB_FUNC_ROWS)};
-static const mcwb_loop MCW_FN(naive_rows)[] = {NAIVE_LIST(MCWB_NAIVE_ROW)};
-#include "mcwarp/impl/prec_end.h"
+#include "loops_prec.h"
 
 #define MCWB_N32 (sizeof inline_rows_f32 / sizeof inline_rows_f32[0])
 #define MCWB_N64 (sizeof inline_rows_f64 / sizeof inline_rows_f64[0])

@@ -161,23 +161,23 @@ static inline void MCW_FN(mcw__neumaier_add)(MCW_T *s, MCW_T *c, MCW_T x) {
     *c += MCW_FABS(*s) >= MCW_FABS(x) ? (*s - t) + x : (x - t) + *s;
     *s = t;
 }
-/* a b = *hi + *lo exactly without FMA (Veltkamp's split and Dekker's product: plain
- * operations, so it vectorises at every level and gives the same bits everywhere); exact
- * barring underflow, for |a|, |b| below 2^995 (2^100 in float32); *lo is 0 where the
- * product or the split is not finite. */
-static inline void MCW_FN(mcw__two_prod_dekker)(MCW_T a, MCW_T b, MCW_T *hi, MCW_T *lo) {
+/* The rounding error of p = fl(a b): a b - p exactly (Dekker 1971, Veltkamp splitting by
+ * 2^ceil(prec/2) + 1), or 0 where the splitting would overflow (|a|, |b| beyond ~1e300 /
+ * ~8e34, where p is Inf or the error irrelevant).  Plain operations, no FMA: it vectorises
+ * and gives the same bits at every instruction-set level.  Needs round-to-nearest and no
+ * contraction of these lines into FMAs (the build pins -ffp-contract=off); a contracted
+ * build still gets a correction of the right size, only not exact. */
+static inline MCW_T MCW_FN(mcw__prod_err)(MCW_T a, MCW_T b, MCW_T p) {
 #if MCW_PREC == 32
     const MCW_T split = 4097.0f; /* 2^12 + 1 */
 #else
     const MCW_T split = 134217729.0; /* 2^27 + 1 */
 #endif
-    MCW_T q = a * b;
     MCW_T ca = split * a, cb = split * b;
     MCW_T ah = ca - (ca - a), bh = cb - (cb - b);
     MCW_T al = a - ah, bl = b - bh;
-    MCW_T e = ((ah * bh - q) + ah * bl + al * bh) + al * bl;
-    *hi = q;
-    *lo = e - e == 0 ? e : MCW_R(0.0); /* e - e is NaN for e = +-inf or NaN */
+    MCW_T e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
+    return e - e == 0 ? e : MCW_R(0.0); /* e - e is NaN for e = +-inf or NaN */
 }
 static inline void MCW_FN(mcw__two_prod)(MCW_T a, MCW_T b, MCW_T *hi, MCW_T *lo) {
     MCW_T q = a * b;

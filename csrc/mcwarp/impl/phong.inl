@@ -39,9 +39,9 @@ static inline MCW_T MCW_FN(mcw__phong_t)(MCW_T ux, MCW_T exponent) {
  * hi corrected by (1 + lo): its rounding would otherwise be amplified n log(cos)-fold. */
 static inline MCW_T MCW_FN(mcw__phong_density)(MCW_T t, MCW_T c, MCW_T exponent) {
     MCW_T log_cos = t < MCW_R(0.5) ? MCW_LOG1P(-t) : MCW_LOG(c);
-    MCW_T hi, lo, p;
-    MCW_FN(mcw__two_prod_dekker)(exponent, log_cos, &hi, &lo);
-    p = (exponent + 1) * MCW_INV_2PI * (MCW_EXP(hi) * (1 + lo));
+    MCW_T hi = exponent * log_cos;
+    MCW_T lo = MCW_FN(mcw__prod_err)(exponent, log_cos, hi);
+    MCW_T p = (exponent + 1) * MCW_INV_2PI * (MCW_EXP(hi) * (1 + lo));
     return exponent >= 0 ? p : MCW_NAN;
 }
 

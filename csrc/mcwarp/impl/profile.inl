@@ -28,14 +28,11 @@
  *   rate    finite and > 0;   x_max  in (0, inf] (inf: untruncated), not NaN.
  */
 
-/* The two precisions differ in these, which the kit does not carry: erfc, and the
- * Veltkamp splitting constant 2^ceil(p/2) + 1 of a p-bit significand (p = 24, 53). */
+/* The two precisions differ in erfc, which the kit does not carry. */
 #if MCW_PREC == 32
 #define MCW__ERFC erfcf
-#define MCW__SPLITTER MCW_R(4097.0)
 #else
 #define MCW__ERFC erfc
-#define MCW__SPLITTER MCW_R(134217729.0)
 #endif
 
 /* The smallest u the normal maps use: u = 0 (and anything below) is clamped to 2^-122,
@@ -48,18 +45,7 @@
 
 /* ------------------------------------------------------------------ exact products */
 
-/* The rounding error of p = fl(a b): a b - p exactly (Dekker 1971, Veltkamp splitting),
- * or 0 where the splitting would overflow (|a|, |b| beyond ~1e300 / ~8e34, where p is
- * Inf or the error irrelevant).  Needs round-to-nearest and no contraction of these
- * lines into FMAs (the build pins -ffp-contract=off); a contracted build still gets a
- * correction of the right size, only not exact. */
-static inline MCW_T MCW_FN(mcw__prod_err)(MCW_T a, MCW_T b, MCW_T p) {
-    MCW_T ca = MCW__SPLITTER * a, cb = MCW__SPLITTER * b;
-    MCW_T ah = ca - (ca - a), bh = cb - (cb - b);
-    MCW_T al = a - ah, bl = b - bh;
-    MCW_T e = ((ah * bh - p) + ah * bl + al * bh) + al * bl;
-    return isfinite(e) ? e : MCW_R(0.0);
-}
+/* (mcw__prod_err, the exact error of a product, is in impl/common.inl.) */
 
 /* e^(-(hi + lo)) for |lo| <= ulp(hi): e^(-hi) (1 - lo), the first-order term being
  * exact to well below an ulp. */
@@ -491,5 +477,4 @@ static inline MCW_VEC2 MCW_FN(mcw_std_normal_to_square)(MCW_VEC2 p) {
 }
 
 #undef MCW__ERFC
-#undef MCW__SPLITTER
 #undef MCW__NORMAL_U_MIN
