@@ -25,11 +25,15 @@
  * own): each thread runs the same variant on its contiguous share.
  */
 #define _POSIX_C_SOURCE 200809L
+#define _DEFAULT_SOURCE /* madvise */
 #include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "mcwarp/batch.h"
 #include "mcwarp/pcg32.h"
@@ -174,7 +178,14 @@ static void *grow(void *p, size_t *cap, size_t bytes) {
     free(p);
     bytes = (bytes + 63) / 64 * 64;
     p = NULL;
-    if (posix_memalign(&p, 64, bytes ? bytes : 64) != 0) return NULL;
+    /* Large buffers as numpy allocates its own (aligned to 2 MiB and, on Linux, marked
+     * for transparent huge pages): the C rows and the Python rows, which write into a
+     * numpy array, then see the same kind of memory, and a TLB difference is not
+     * mistaken for the cost of the Python layer. */
+    if (posix_memalign(&p, bytes >= (4u << 20) ? (2u << 20) : 64, bytes ? bytes : 64) != 0) return NULL;
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+    if (bytes >= (4u << 20)) (void)madvise(p, bytes, MADV_HUGEPAGE);
+#endif
     memset(p, 0, bytes); /* first touch, outside any timing */
     *cap = bytes;
     return p;

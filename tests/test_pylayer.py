@@ -2,7 +2,7 @@
 
 Every generated function (forward, pdf, inverse of each registry warp, and each
 ``MCW_FUNCTIONS`` function) has a fast path for the common call (a C-contiguous native
-float32/float64 ndarray, no ``out``/``dtype``/``threads``) and a slow path for everything
+float32/float64 ndarray, no ``dtype``, ``threads`` None or 1) and a slow path for everything
 else.  These tests check that both give the same bits and the same errors, that the fast
 path is the one taken when it should be (a spy on the slow path), that ``threads=`` splits
 give the same bits as one thread and the same errors, and that the C calls release the GIL.
@@ -116,17 +116,24 @@ def test_fast_and_slow_paths_give_the_same_bits(entry):
         for lead in LEADS:
             x = _points(entry, lead, dtype)
             assert x.flags.c_contiguous and x.dtype == np.dtype(dtype)
-            ref = fn(x, *params, threads=1)  # threads= given: the slow path
+            ref = fn(x, *params, threads=2)  # threads > 1 given: the slow path
             assert ref.dtype == np.dtype(dtype) and np.all(np.isfinite(ref))
             fn(x, *params)  # remembers tuple/float vector parameters (by identity)
             with slow_calls(fn) as calls:
                 fast = fn(x, *params)
                 fast_arrays = fn(x, *_as_arrays(params, dtype))
+                # what users write for a vector: a list, or a float64 array with float32 points
+                fast_lists = fn(x, *(np.asarray(v).tolist() if np.ndim(v) else v for v in params))
+                fast_f64 = fn(x, *(np.asarray(v, np.float64) if np.ndim(v) else v for v in params))
             if x.ndim == 0:  # a 0-d array: the slow path, which returns shape (1,)
-                assert len(calls) == 2 and ref.shape == (1,)
+                assert len(calls) == 4 and ref.shape == (1,)
             else:
                 assert not calls, f"{name}: the common call did not take the fast path"
-            for got in (fast, fast_arrays):
+                with slow_calls(fn) as calls:
+                    one = fn(x, *params, threads=1)  # one thread asked for: still the fast path
+                assert not calls, f"{name}: threads=1 did not take the fast path"
+                np.testing.assert_array_equal(one, ref)
+            for got in (fast, fast_arrays, fast_lists, fast_f64):
                 assert got.dtype == ref.dtype and got.shape == ref.shape
                 np.testing.assert_array_equal(got, ref)
 
@@ -136,13 +143,13 @@ def test_unusual_inputs_take_the_slow_path_and_give_the_same_bits(entry):
     name, fn, dim, params, kind, case = entry
     for dtype in DTYPES:
         x = _points(entry, (7,), dtype, seed=1)
-        ref = fn(x, *params, threads=1)
+        ref = fn(x, *params, threads=2)
         assert np.all(np.isfinite(ref))
         strided = np.stack([x, x], axis=-1)[..., 0]
         swapped = x.astype(x.dtype.newbyteorder())
         assert not strided.flags.c_contiguous and swapped.dtype != x.dtype
-        # parameters the fast path leaves to the slow one: lists, 0-d arrays, vectors of
-        # another dtype (float64 for float32 points, exact) or not contiguous
+        # parameters: 0-d arrays and non-contiguous vectors go to the slow path; lists and
+        # vectors of another real dtype (float64 for float32 points) the fast path converts
         as_lists = [np.asarray(v).tolist() if np.ndim(v) else np.asarray(v) for v in params]
         def other_form(v):
             if np.ndim(v) == 0:
@@ -161,7 +168,9 @@ def test_unusual_inputs_take_the_slow_path_and_give_the_same_bits(entry):
             if params:
                 np.testing.assert_array_equal(fn(x, *as_lists), ref)
                 np.testing.assert_array_equal(fn(x, *other), ref)
-                expected += 1 + any(np.ndim(v) for v in params)
+                scalars = any(np.ndim(v) == 0 for v in params)
+                vectors = any(np.ndim(v) for v in params)
+                expected += scalars + (vectors and dtype == np.float64)
         assert len(calls) == expected
     # integer points become float64 on either path
     xi = np.random.default_rng(2).integers(0, 2, _points(entry, (7,), np.float64).shape)
@@ -183,13 +192,13 @@ def test_fast_path_errors_are_the_slow_paths(entry):
         bad = x.copy()
         flat = bad.reshape(-1)
         flat[-1] = 1.5 if kind == "forward" else np.nan
-        fast, slow = outcome(lambda: fn(bad, *params)), outcome(lambda: fn(bad, *params, threads=1))
+        fast, slow = outcome(lambda: fn(bad, *params)), outcome(lambda: fn(bad, *params, threads=2))
         assert fast[0] is ValueError, fast
         assert_same_outcome(fast, slow)
         for i, v in enumerate(params):
             ps = list(params)
             ps[i] = math.nan if np.ndim(v) == 0 else np.full(np.shape(v), np.nan, dtype)
-            assert_same_outcome(outcome(lambda: fn(x, *ps)), outcome(lambda: fn(x, *ps, threads=1)))
+            assert_same_outcome(outcome(lambda: fn(x, *ps)), outcome(lambda: fn(x, *ps, threads=2)))
             assert outcome(lambda: fn(x, *ps))[0] is ValueError, (name, i)
 
 
@@ -207,7 +216,7 @@ def test_fast_path_sees_a_parameter_array_changed_in_place():
     # equal tuples with different bits (-0.0) are different keys: each is converted itself
     for t in ((-0.0, 0.0, -1.0), (0.0, 0.0, -1.0)):
         np.testing.assert_array_equal(mcwarp.square_to_phong_lobe_axis(u, 10.0, t),
-                                      mcwarp.square_to_phong_lobe_axis(u, 10.0, list(t), threads=1))
+                                      mcwarp.square_to_phong_lobe_axis(u, 10.0, list(t), threads=2))
 
 
 @pytest.mark.parametrize("entry", ENTRIES, ids=IDS)

@@ -171,7 +171,11 @@ def _param_value(param, value, fname, dtype, ctype):
             raise TypeError(f"{fname}: {param.name} must be a real number ({param.range}), "
                             f"got {type(value).__name__}")
         return float(value), None
-    arr = np.asarray(value)
+    try:
+        arr = np.asarray(value)
+    except ValueError:  # a ragged list
+        raise ValueError(f"{fname}: {param.name} must have shape {param.shape}, "
+                         f"got a ragged sequence") from None
     if arr.dtype.kind not in "iuf" or isinstance(value, (bool, np.bool_)):
         raise TypeError(f"{fname}: {param.name} must be {param.size} real numbers, got dtype {arr.dtype}")
     if param.scalar_ok and arr.shape == ():
@@ -444,9 +448,10 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
 
     The function has two paths.  The fast one is generated code for the common call: a
     C-contiguous float32/float64 ndarray of native byte order (decided by dtype identity),
-    no ``out``/``dtype``/``threads``, scalar parameters given as Python or numpy floats or
-    ints, vector parameters as ndarrays of the input's dtype and exact shape, or as a
-    float/tuple already converted once (remembered by identity: such values are immutable).
+    no ``dtype``, ``threads`` None or 1, ``out`` absent or an ndarray, scalar parameters
+    given as Python or numpy floats or ints, vector parameters as real ndarrays or lists of
+    the exact shape (another dtype is converted to the input's), or as a tuple already
+    converted once (remembered by identity: such values are immutable).
     It does no numpy pass over the data (C checks the points and the parameters) and
     allocates only the result.  Everything else, and every error message, is the slow
     path's (``implementation``); a non-OK status of the fast path is reported with the same
@@ -500,7 +505,8 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
                  "_F32": f32, "_F64": f64, "_K32": kernels[f32], "_K64": kernels[f64],
                  "_C32": caches[f32], "_C64": caches[f64], "_TUNING": _TUNING,
                  "_T32": ffi.typeof("float[]"), "_T64": ffi.typeof("double[]"),
-                 "_auto": _run_auto}
+                 "_auto": _run_auto, "_asarray": np.asarray,
+                 "_frozen": _frozen, "_remember": _remember}
     assert lib.MCW_OK == 0
     plist = []
     for i, p in enumerate(params):
@@ -529,7 +535,7 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
     lines = [
         f"def {pyname}({x}, {''.join(q + ', ' for q in plist)}*, out=None, dtype=None, threads=None):",
         f"    if type({x}) is _ndarray and (out is None or type(out) is _ndarray) and dtype is None "
-        "and threads is None:",
+        "and (threads is None or (type(threads) is int and threads == 1)):",
         f"        _dt = {x}.dtype",
         "        if _dt is _F64:",
         "            _k = _K64; _ct = _T64; _cs = _C64",
@@ -559,15 +565,25 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
             continue
         cargs.append(f"_v{i}")
         lines += [
-            f"                if type({p.name}) is _ndarray:",
-            f"                    if {p.name}.dtype is _dt and {p.name}.shape == {p.shape!r}:",
-            f"                        _v{i} = _fb(_ct, {p.name})",
-            "                    else:",
-            "                        _k = None",
-            "                else:",
-            f"                    _e = _cs[{i}].get(_id({p.name}))",
-            f"                    if _e is not None and _e[0] is {p.name}:",
+            f"                _q = {p.name}",
+            "                if type(_q) is not _ndarray:",
+            f"                    _e = _cs[{i}].get(_id(_q))",
+            "                    if _e is not None and _e[0] is _q:",
+            "                        _q = None",
             f"                        _v{i} = _e[1]",
+            "                    elif type(_q) is list or type(_q) is tuple:",
+            "                        _q = _asarray(_q)  # the slow path's rules below",
+            "                    else:",
+            "                        _q = None; _k = None",
+            "                if _q is not None:",
+            f"                    if _q.shape == {p.shape!r} and _q.dtype.kind in 'iuf':",
+            # another real dtype (a float64 axis with float32 points): converted, as the
+            # slow path converts it; a non-contiguous view makes from_buffer refuse
+            "                        if _q.dtype is not _dt:",
+            "                            _q = _q.astype(_dt)",
+            f"                        _v{i} = _fb(_ct, _q)",
+            f"                        if type({p.name}) is tuple and _frozen({p.name}):",
+            f"                            _remember(_cs[{i}], {p.name}, _v{i}, _q)",
             "                    else:",
             "                        _k = None",
         ]
@@ -578,7 +594,7 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
         f"                {pad}_a = _fb(_ct, {x})",
         f"                {pad}if out is None:",
         f"                {pad}    _r = _empty(_os, _dt)",
-        f"                {pad}elif out.dtype is _dt and out.shape == _os and out.flags.writeable:",
+        f"                {pad}elif (out.dtype is _dt or out.dtype == _dt) and out.shape == _os and out.flags.writeable:",
         f"                {pad}    _r = out  # (a non-contiguous out makes from_buffer raise)",
         f"                {pad}else:",
         f"                {pad}    raise ValueError  # the slow path says what is wrong",
@@ -586,7 +602,7 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
         "            except ValueError:  # not C-contiguous, or an out= the slow path refuses",
         "                _k = None",
         "            if _k is not None:",
-        "                if _n < _TUNING.auto_min:",
+        "                if _n < _TUNING.auto_min or threads is not None:",
         f"                    _st = _k(_n, _a, {''.join(c + ', ' for c in cargs)}_o)",
         "                else:",
         f"                    _st = _auto(_k, _n, _a, ({''.join(c + ', ' for c in cargs)}), _o, {dim_a}, {dim_b})",

@@ -187,7 +187,10 @@ def measure_case(driver, case, n, *, repeats, target, full, threads, levels, che
     params = _python_params(driver, fn)
     dtype = np.float32 if case["prec"] == 32 else np.float64
     out_shape = (n,) if case["dim_out"] == 1 else (n, case["dim_out"])
-    out = np.empty(out_shape, dtype=dtype)
+    # the Python rows write where the C kernel writes (the driver's output buffer): the
+    # two then differ only by the cost of the Python layer, not by where the memory lies
+    out = driver.output_array(case, n)
+    check = np.empty(out_shape, dtype=dtype)
     want = variants_for(n, full, threads, len(levels))
     timers, meta = {}, {}
     best = driver.isa_get()
@@ -211,7 +214,8 @@ def measure_case(driver, case, n, *, repeats, target, full, threads, levels, che
         if want[v]:
             timers[(v, "", 1)] = lambda k, v=v: driver.time(v, 1, k)
     if want["python"]:
-        timers[("python", "", 1)] = _py_loop(fn, x, *params, out=out)
+        # one thread, as the C kernel it is compared with (python_threads: the split)
+        timers[("python", "", 1)] = _py_loop(fn, x, *params, out=out, threads=1)
     if want["python_alloc"]:
         timers[("python_alloc", "", 1)] = _py_loop(fn, x, *params)
     if want["python_threads"] and _has_threads(fn):
@@ -235,9 +239,9 @@ def measure_case(driver, case, n, *, repeats, target, full, threads, levels, che
     driver.isa_set(best)
     if check_bits:
         # the Python call and the driver's batch kernel are the same code: same bits
-        fn(x, *params, out=out)
+        fn(x, *params, out=check)
         driver.time("batch", 1, 1)
-        meta["python_same_bits"] = bool(np.array_equal(out.view(np.uint8),
+        meta["python_same_bits"] = bool(np.array_equal(check.view(np.uint8),
                                                        driver.output_array(case, n).view(np.uint8)))
     rows = []
     for (variant, isa, t), s in stats.items():
