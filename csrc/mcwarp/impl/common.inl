@@ -22,6 +22,24 @@ static inline MCW_T MCW_FN(mcw_dot)(MCW_VEC3 a, MCW_VEC3 b) {
     return a.x * b.x + a.y * b.y + a.z * b.z;
 }
 
+/* The bits of a real and back (a union: GCC and Clang vectorise it). */
+#undef MCW__UINT
+#if MCW_PREC == 32
+#define MCW__UINT uint32_t
+#else
+#define MCW__UINT uint64_t
+#endif
+static inline MCW__UINT MCW_FN(mcw__bits)(MCW_T x) {
+    union { MCW_T f; MCW__UINT u; } v;
+    v.f = x;
+    return v.u;
+}
+static inline MCW_T MCW_FN(mcw__from_bits)(MCW__UINT u) {
+    union { MCW_T f; MCW__UINT u; } v;
+    v.u = u;
+    return v.f;
+}
+
 /* Clamp to [0, 1 - ulp]: the half-open unit interval every inverse returns and every
  * forward map works in.  NaN passes through (both comparisons are false), so bad input
  * stays visible instead of turning into a plausible number. */
@@ -94,16 +112,21 @@ static inline void MCW_FN(mcw__sincos_small)(MCW_T r, MCW_T *sin_out, MCW_T *cos
 static inline void MCW_FN(mcw_sincos_turns)(MCW_T u, MCW_T *sin_out, MCW_T *cos_out) {
     MCW_T finite_u = u == u ? u : MCW_R(0.0); /* NaN -> int would be undefined */
     int32_t q = (int32_t)(4 * finite_u + (u >= 0 ? MCW_R(0.5) : MCW_R(-0.5)));
-    MCW_T a, b;
     MCW_T r = u - (MCW_T)q * MCW_R(0.25);
     MCW_T sn, cs;
+    MCW__UINT sb, cb, swap, a, b;
     MCW_FN(mcw__sincos_small)(r, &sn, &cs);
     /* angle = 2 pi r + q pi/2, quadrant q & 3 (two's complement keeps it right for q < 0):
-     * odd quadrants swap sin and cos; sin is negative in quadrants 2, 3, cos in 1, 2 */
-    a = (q & 1) ? cs : sn;
-    b = (q & 1) ? sn : cs;
-    *sin_out = (q & 2) ? -a : a;
-    *cos_out = ((q + 1) & 2) ? -b : b;
+     * odd quadrants swap sin and cos; sin is negative in quadrants 2, 3, cos in 1, 2.
+     * Done on the bits (a mask and a sign flip, exactly -x), not with selects, which a
+     * scalar build compiles into branches that random angles mispredict half the time. */
+    sb = MCW_FN(mcw__bits)(sn);
+    cb = MCW_FN(mcw__bits)(cs);
+    swap = (MCW__UINT)0 - (MCW__UINT)(q & 1);
+    a = (cb & swap) | (sb & ~swap);
+    b = (sb & swap) | (cb & ~swap);
+    *sin_out = MCW_FN(mcw__from_bits)(a ^ ((MCW__UINT)(q & 2) << (MCW_PREC - 2)));
+    *cos_out = MCW_FN(mcw__from_bits)(b ^ ((MCW__UINT)((q + 1) & 2) << (MCW_PREC - 2)));
 }
 
 /* The direction with sin(theta) = s and cos(theta) = z about +z, at the azimuth of the
