@@ -136,15 +136,27 @@ def inline_rows(t, n=100_000):
         if kernel is None:
             continue
         row = [name, dtype, kernel]
-        ok = True
+        ok_naive = ok_kernel = True
         for flags in ("o2", "native"):
             inl, nv = t.ns(name, dtype, n, f"inline_{flags}"), t.ns(name, dtype, n, f"naive_{flags}")
             r_nv = None if inl is None or nv is None else inl / nv
             r_k = None if inl is None else inl / kernel
             row += [inl, r_nv, r_k]
-            ok = ok and (r_nv is None or r_nv <= 1.0) and (r_k is not None and r_k <= 1.5)
-        out.append(row + [_verdict(ok)])
+            ok_naive = ok_naive and (r_nv is None or r_nv <= 1.0)
+            ok_kernel = ok_kernel and (r_k is not None and r_k <= 1.5)
+        out.append(row + [_verdict(ok_naive), _verdict(ok_kernel)])
     return out
+
+
+def _inline_worst(inl, col, ratio):
+    """'k of n fail; worst NAME ratio' for one verdict column of inline_rows (the ratio
+    at -O2 at index ratio, at -O3 -march=native at ratio + 3)."""
+    failed = [r for r in inl if r[col] == "**FAIL**"]
+    if not failed:
+        return f"0 of {len(inl)} fail"
+    worst = max(failed, key=lambda r: max(v for v in (r[ratio], r[ratio + 3]) if v is not None))
+    value = max(v for v in (worst[ratio], worst[ratio + 3]) if v is not None)
+    return f"{len(failed)} of {len(inl)} fail; worst {worst[0]} ({worst[1]}) {value:.2f}"
 
 
 def python_n1_rows(t):
@@ -266,7 +278,9 @@ def write(res, path, png=True):
     invs = part(tr, ("inverse",), None)
     nv_measured = [r for r in nv if r[5] is not None]
     nv_missing = [r[0] + " (" + r[1] + ")" for r in nv if r[5] is None]
-    inl_ok = _group([(r[0], r[-1] == "**PASS**" if r[-1] != "not measured" else None) for r in inl], 1)
+    def inl_group(col):
+        return _group([(r[0], r[col] == "**PASS**" if r[col] != "not measured" else None) for r in inl], 1)
+    inl_naive, inl_kernel = inl_group(-2), inl_group(-1)
     lines += ["## Done when (issue 9), as measured in this run", "",
               _table(["line", "verdict", "worst"], [
                   ("f32 N=1e7 1 thread: disk (both), hemisphere, sphere, cosine forward <= 1.0 x 20 B copy",
@@ -280,8 +294,10 @@ def write(res, path, png=True):
                    _verdict(_group([(r[0], r[5] >= 4.0) for r in nv_measured], 1)),
                    _worst(nv_measured, 5, largest=False) + (f"; {len(nv_missing)} without a naive loop"
                                                             if nv_missing else "")),
-                  ("inline forward maps at -O2 and -O3 -march=native: <= naive, <= 1.5x kernel (N=1e5)",
-                   _verdict(inl_ok), f"{sum(1 for r in inl if r[-1] == '**FAIL**')} of {len(inl)} fail"),
+                  ("inline forward maps at -O2 and -O3 -march=native: <= the naive formula (N=1e5)",
+                   _verdict(inl_naive), _inline_worst(inl, -2, 4)),
+                  ("inline forward maps at -O2 and -O3 -march=native: <= 1.5x the batch kernel (N=1e5)",
+                   _verdict(inl_kernel), _inline_worst(inl, -1, 5)),
                   ("point sets (stratified, Latin hypercube, Sobol, Halton) at least as fast as "
                    "scipy.stats.qmc (same n, d)", _verdict(pts_ok),
                    _worst([(p["case"], p["ratio"]) for p in judged], 1)),
@@ -365,11 +381,11 @@ def write(res, path, png=True):
         lines += ["No naive loop written for: " + ", ".join(nv_missing) + ".", ""]
 
     lines += ["## Inline header functions vs naive formula and kernel (forward maps, N = 1e5, one thread)", "",
-              "inline / naive <= 1.0 and inline / kernel <= 1.5 at both renderer builds (a row without a "
+              "inline / naive <= 1.0 and inline / kernel <= 1.5 at both renderer builds, judged apart (a row without a "
               "naive loop is judged on the kernel ratio alone).", "",
               f"Command: `{cmd}` (rows `batch`, `inline_o2`, `naive_o2`, `inline_native`, `naive_native`).", "",
               _table(["case", "dtype", "kernel ns", "-O2 ns", "-O2 inline/naive", "-O2 inline/kernel",
-                      "native ns", "native inline/naive", "native inline/kernel", "verdict"], inl), ""]
+                      "native ns", "native inline/naive", "native inline/kernel", "vs naive", "vs kernel"], inl), ""]
 
     lines += ["## Python call", "",
               "N = 1: `python_alloc` is the whole call without `out=` (what a user writes), `python` with "
