@@ -100,12 +100,21 @@ def f64_rows(t):
 
 
 def transcendental_names(t):
-    """{(C name, dtype): transcendental functions}: the cases whose inline loop or naive
-    textbook loop reaches one (libm's, or mcwarp's own)."""
+    """{(C name, dtype): transcendental functions}: the cases that call one (libm's, or
+    mcwarp's own) for every point.  A case with a naive textbook loop is judged by what
+    that loop calls inside its loop (a cone's pdf takes cos of its half-angle once per
+    call, not per point); one without, by everything its inline loop reaches."""
     calls = t.res.get("transcendental") or {}
+    per_point = calls.get("naive_per_point")
+    naive = calls.get("naive") or {}
     out = {}
     for kind in ("inline", "naive"):
         for key, fns in (calls.get(kind) or {}).items():
+            if per_point is not None and key in naive:
+                if not per_point.get(key):
+                    continue  # its textbook loop calls none per point
+                if kind == "naive":
+                    fns = per_point[key]
             name, tag = key.split("|")
             if fns:
                 out.setdefault((name, "float32" if tag == "f32" else "float64"), set()).update(fns)
@@ -312,9 +321,10 @@ def write(res, path, png=True):
               "`square_to_uniform_cone`, `square_to_uniform_cap` and their `_axis` forms; \"their pdfs and "
               "inverses\" are the pdfs (<= 1.5) and inverses (<= 2.5) of every warp of both forward lines; "
               "the bound is the same-run memcpy of 20 B a point (40 B in float64) whatever the case's own "
-              "bytes. A warp \"calls a transcendental function\" when its inline loop or its textbook loop "
-              "reaches a transcendental function, libm's or mcwarp's own (read from the object code's call "
-              "graph); one without a naive loop is listed, not judged. The Python N = 1 line uses the whole call without `out=`. Bit identity across "
+              "bytes. A warp \"calls a transcendental function\" when it needs one for every point: its "
+              "textbook loop calls one inside its loop (read from the object code), or, without a textbook "
+              "loop, its inline loop reaches one, libm's or mcwarp's own; one without a naive loop is "
+              "listed, not judged. The Python N = 1 line uses the whole call without `out=`. Bit identity across "
               "dispatch levels and thread counts is a test (`make test`), not a benchmark line. The "
               "sections below give every number behind each verdict.", ""]
 
@@ -370,9 +380,11 @@ def write(res, path, png=True):
     lines += ["## In cache (N = 1e5): naive libm loop / kernel, for the warps whose inline form calls a "
               "transcendental function", "",
               "Which cases call one is read from the call graph of build/bench/loops_probe.o (bench/loops.c "
-              "at -O1 -fno-inline, `objdump -dr`): the inline loop or the naive textbook loop reaches one "
-              "of libm's transcendental functions or one of mcwarp's own (impl/vmath.inl, the sincos "
-              "polynomials; marked `(mcwarp)`). "
+              "at -O1 -fno-inline, `objdump -dr`): the naive textbook loop calls one of libm's "
+              "transcendental functions inside its loop (once per point, not once per call as a cone's "
+              "pdf takes the cosine of its half-angle), or, for a warp without a naive loop, the inline "
+              "loop reaches one of libm's or mcwarp's own (impl/vmath.inl, the sincos polynomials; marked "
+              "`(mcwarp)`). "
               "The naive loop here is built with the project's flags (`naive_proj`).", "",
               f"Command: `{cmd}` (rows `batch`, `naive_proj`, N = 100000).", "",
               _table(["case", "dtype", "transcendental functions reached", "kernel ns", "naive ns", "naive / kernel", "verdict (>= 4)"],

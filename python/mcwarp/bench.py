@@ -364,24 +364,38 @@ def _own_transcendental():
     return names
 
 
-def _call_graph(obj):
+def _call_graph(obj, in_loops=False):
     """{function: set of called symbols} from `objdump -dr` of an object built with
-    -fno-inline -ffunction-sections (every call a relocation)."""
+    -fno-inline -ffunction-sections (every call a relocation).  With in_loops, only the
+    calls that lie inside a loop of the function (between a backward branch and its
+    target): what the function calls once per point, not once per call."""
     text = subprocess.run(["objdump", "-dr", "--no-show-raw-insn", obj], capture_output=True, text=True,
                           check=True).stdout
-    graph, current = {}, None
+    graph, current, calls, loops = {}, None, [], []
+
+    def close():
+        if current is not None:
+            graph.setdefault(current, set()).update(
+                sym for at, sym in calls if not in_loops or any(lo <= at <= hi for lo, hi in loops))
+
     for line in text.splitlines():
         m = re.match(r"^[0-9a-f]+ <([\w.]+)>:", line)
         if m:
-            current = graph.setdefault(m.group(1).split(".")[0], set())
+            close()
+            current, calls, loops = m.group(1).split(".")[0], [], []
             continue
-        r = re.search(r"R_(?:X86_64_(?:PLT32|PC32)|AARCH64_(?:CALL26|JUMP26))\s+([\w.]+)", line)
+        j = re.match(r"^\s*([0-9a-f]+):\s+(?:j\w*|b(?:\.\w+)?|c?bn?z|tbn?z)\s+(?:[^,]*,\s*)*([0-9a-f]+) <", line)
+        if j and int(j.group(2), 16) < int(j.group(1), 16):
+            loops.append((int(j.group(2), 16), int(j.group(1), 16)))
+        r = re.search(r"^\s*([0-9a-f]+):\s+R_(?:X86_64_(?:PLT32|PC32)|AARCH64_(?:CALL26|JUMP26))\s+([\w.]+)",
+                      line)
         if r and current is not None:
-            sym = r.group(1)
+            sym = r.group(2)
             if sym.startswith(".text."):
                 sym = sym[len(".text."):]
             if not sym.startswith("."):
-                current.add(sym.split(".")[0])
+                calls.append((int(r.group(1), 16), sym.split(".")[0]))
+    close()
     return graph
 
 
@@ -393,6 +407,7 @@ def transcendental_calls():
     obj = os.path.join(_bench_driver.ROOT, "build", "bench", "loops_probe.o")
     try:
         graph = _call_graph(obj)
+        per_point = _call_graph(obj, in_loops=True)
     except (OSError, subprocess.CalledProcessError):
         return None
     own = _own_transcendental()
@@ -420,12 +435,24 @@ def transcendental_calls():
         memo[fn] = out
         return out
 
-    calls = {"inline": {}, "naive": {}}
+    def reach_per_point(fn):
+        out = set()
+        for callee in per_point.get(fn, ()):
+            tag = label(callee)
+            if tag:
+                out.add(tag)
+            elif callee in graph:
+                out |= reach(callee, {fn, callee})
+        return out
+
+    calls = {"inline": {}, "naive": {}, "naive_per_point": {}}
     for fn in graph:
         m = re.match(r"^(inl|nv)_(\w+)_(f32|f64)$", fn)
         if m:
-            calls["inline" if m.group(1) == "inl" else "naive"][f"{m.group(2)}|{m.group(3)}"] = \
-                sorted(reach(fn, {fn}))
+            key = f"{m.group(2)}|{m.group(3)}"
+            calls["inline" if m.group(1) == "inl" else "naive"][key] = sorted(reach(fn, {fn}))
+            if m.group(1) == "nv":
+                calls["naive_per_point"][key] = sorted(reach_per_point(fn))
     return calls
 
 
