@@ -8,6 +8,7 @@ same points in every precision (float32 and float64 sets agree to rounding).
 """
 from __future__ import annotations
 
+import functools
 import warnings
 
 import numpy as np
@@ -43,9 +44,19 @@ def _two_u63(gen):
     return gen.integers(0, 2**63, size=2, dtype=np.uint64).tolist()
 
 
+@functools.lru_cache(maxsize=256)
+def _seed_pair(seed):
+    """The two draws of ``default_rng(seed)`` for an int seed: a pure function of the seed,
+    remembered (building a Generator costs some 13 us, more than a 1,000-point set)."""
+    return tuple(_two_u63(np.random.default_rng(seed)))
+
+
 def pcg32_from_rng(rng):
     """A C ``mcw_pcg32`` state seeded from ``rng`` (Generator, seed or None)."""
-    seed, stream = _two_u63(_generator(rng))
+    if type(rng) is int and rng >= 0:
+        seed, stream = _seed_pair(rng)
+    else:
+        seed, stream = _two_u63(_generator(rng))
     state = ffi.new("mcw_pcg32 *")
     lib.mcw_pcg32_init(state, seed, stream)
     return state
