@@ -38,6 +38,13 @@ static inline int MCW_FN(mcw__hg_ok)(MCW_T g) {
     return g > -1 && g < 1;
 }
 
+/* 1 for a valid g, else NaN: a result times it is itself (x * 1 keeps -0 and inf) or NaN.
+ * A factor, not a select of the result: in a batch loop g is invariant, and GCC 12 does not
+ * vectorise a per-point select on an invariant condition. */
+static inline MCW_T MCW_FN(mcw__hg_nan_unless_ok)(MCW_T g) {
+    return MCW_FN(mcw__hg_ok)(g) ? MCW_R(1.0) : MCW_NAN;
+}
+
 /* t = 1 - cos(theta) and s = 1 + cos(theta) of the HG sample u (clamped to [0, 1 - ulp]),
  * both to a few ulps relative. */
 static inline void MCW_FN(mcw__hg_ts)(MCW_T u, MCW_T g, MCW_T *t_out, MCW_T *s_out) {
@@ -71,14 +78,14 @@ static inline MCW_T MCW_FN(mcw__hg_d)(MCW_T t, MCW_T s, MCW_T g) {
 static inline MCW_T MCW_FN(mcw__hg_density)(MCW_T t, MCW_T s, MCW_T g) {
     MCW_T d = MCW_FN(mcw__hg_d)(t, s, g);
     MCW_T p = MCW_INV_4PI * ((1 - g) * (1 + g)) / (d * MCW_SQRT(d));
-    return MCW_FN(mcw__hg_ok)(g) ? p : MCW_NAN;
+    return p * MCW_FN(mcw__hg_nan_unless_ok)(g);
 }
 
 /* u.x = F(t) = (1 + g) t / (sqrt(D) (sqrt(D) + 1 - g)), in [0, 1 - ulp]; NaN for a bad g. */
 static inline MCW_T MCW_FN(mcw__hg_u)(MCW_T t, MCW_T s, MCW_T g) {
     MCW_T r = MCW_SQRT(MCW_FN(mcw__hg_d)(t, s, g));
     MCW_T u = (1 + g) * t / (r * (r + (1 - g)));
-    return MCW_FN(mcw__hg_ok)(g) ? MCW_FN(mcw__clamp_open)(u) : MCW_NAN;
+    return MCW_FN(mcw__clamp_open)(u) * MCW_FN(mcw__hg_nan_unless_ok)(g);
 }
 
 /* 1 + cos(theta) of a unit direction about +z, without cancellation near the south pole:

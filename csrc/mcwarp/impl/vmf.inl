@@ -28,6 +28,19 @@
  * this scalar API returns NaN, and the batch API rejects it with a status.
  */
 
+/* exp and expm1 of arguments made of kappa alone, which are loop-invariant in a batch
+ * call: libm's, whose calls (const, with -fno-math-errno) a batch loop computes once before
+ * it.  mcwarp's vectorisable MCW_EXP / MCW_EXPM1 are for per-point arguments: on an
+ * invariant one GCC 12 keeps their range checks in the loop as selects on an invariant
+ * condition, which it cannot vectorise (the whole kernel then stays scalar). */
+#if MCW_PREC == 32
+#define MCW__VMF_EXPK expf
+#define MCW__VMF_EXPM1K expm1f
+#else
+#define MCW__VMF_EXPK exp
+#define MCW__VMF_EXPM1K expm1
+#endif
+
 /* Validate a concentration for the batch kernels: finite and >= 0. */
 static inline int MCW_FN(mcw__param_kappa)(MCW_T in, MCW_T *out) {
     *out = in;
@@ -36,7 +49,7 @@ static inline int MCW_FN(mcw__param_kappa)(MCW_T in, MCW_T *out) {
 
 /* 1 for a valid kappa, else 0. */
 static inline int MCW_FN(mcw__vmf_ok)(MCW_T kappa) {
-    return kappa >= 0 && isfinite(kappa);
+    return kappa >= 0 && kappa < (MCW_T)HUGE_VAL; /* not isfinite: it keeps loops scalar */
 }
 
 /* log1p(x) / x for x > -1, 1 at x = 0 (and for |x| so small that log1p(x) == x). */
@@ -49,27 +62,32 @@ static inline MCW_T MCW_FN(mcw__log1p_ratio)(MCW_T x) {
  * k = -kappa it is about 1 / (2 kappa) > 0 for every finite kappa (subnormal beyond
  * kappa = 4e37 in float32, so the pdf stays finite: about kappa / (2 pi)). */
 static inline MCW_T MCW_FN(mcw__vmf_r)(MCW_T k) {
-    return MCW_FABS(k) < MCW_EPS ? 1 + k : MCW_R(0.5) * (MCW_EXPM1(2 * k) / k);
+    /* both sides computed, then selected: in a batch loop (k invariant) the select then
+     * picks between two hoisted values instead of guarding expm1's own selects */
+    MCW_T r = MCW_R(0.5) * (MCW__VMF_EXPM1K(2 * k) / k);
+    return MCW_FABS(k) < MCW_EPS ? 1 + k : r;
 }
 
 /* t = 1 - cos(theta) and s = 2 - t = 1 + cos(theta) of the vMF sample u (clamped to
  * [0, 1 - ulp]), both to a few ulps relative (see the comment at the top). */
 static inline void MCW_FN(mcw__vmf_ts)(MCW_T u, MCW_T kappa, MCW_T *t_out, MCW_T *s_out) {
+    /* The validity check and the kappa <= 40 test select loop-invariant values (an invalid
+     * kappa becomes NaN, which propagates), never a per-point result: a batch loop hoists
+     * them and vectorises the rest. */
+    MCW_T k = MCW_FN(mcw__vmf_ok)(kappa) ? kappa : MCW_NAN;
+    /* s from its own form for v > vs: vs = 1/2 for k <= 40, else 2 (never); copysign, not a
+     * select, which GCC would keep in the loop */
+    MCW_T vs = MCW_R(1.25) - MCW_COPYSIGN(MCW_R(0.75), 40 - k);
     MCW_T v = MCW_FN(mcw__clamp_open)(u), w = 1 - v; /* w exact for v >= 1/2 */
-    MCW_T e = MCW_EXPM1(-2 * kappa);
+    MCW_T e = MCW__VMF_EXPM1K(-2 * k), e2 = MCW__VMF_EXPK(-2 * k);
     MCW_T x = v * e;
     MCW_T t = x >= MCW_R(-0.5)
-                  ? 2 * v * MCW_FN(mcw__log1p_ratio)(x) * MCW_FN(mcw__vmf_r)(-kappa)
-                  : -MCW_LOG(w + v * MCW_EXP(-2 * kappa)) / kappa;
-    MCW_T s;
-    if (v > MCW_R(0.5) && kappa <= 40) {
-        MCW_T ep = MCW_EXPM1(2 * kappa);
-        s = 2 * w * MCW_FN(mcw__log1p_ratio)(w * ep) * MCW_FN(mcw__vmf_r)(kappa);
-    } else {
-        s = 2 - t;
-    }
-    *t_out = MCW_FN(mcw__vmf_ok)(kappa) ? t : MCW_NAN;
-    *s_out = MCW_FN(mcw__vmf_ok)(kappa) ? s : MCW_NAN;
+                  ? 2 * v * MCW_FN(mcw__log1p_ratio)(x) * MCW_FN(mcw__vmf_r)(-k)
+                  : -MCW_LOG(w + v * e2) / k;
+    MCW_T ep = MCW__VMF_EXPM1K(2 * k);
+    MCW_T sa = 2 * w * MCW_FN(mcw__log1p_ratio)(w * ep) * MCW_FN(mcw__vmf_r)(k);
+    *t_out = t;
+    *s_out = v > vs ? sa : 2 - t;
 }
 
 /* The +z lobe direction of the sample u. */
@@ -85,15 +103,20 @@ static inline MCW_VEC3 MCW_FN(mcw__vmf_local)(MCW_VEC2 u, MCW_T kappa) {
  * r = (1 - exp(-2 kappa)) / (2 kappa), which is kappa / (2 pi (1 - exp(-2 kappa)))
  * exp(-kappa t) without 0/0 at kappa = 0. */
 static inline MCW_T MCW_FN(mcw__vmf_density)(MCW_T t, MCW_T kappa) {
-    MCW_T p = MCW_INV_4PI * MCW_EXP(-kappa * t) / MCW_FN(mcw__vmf_r)(-kappa);
-    return MCW_FN(mcw__vmf_ok)(kappa) ? p : MCW_NAN;
+    MCW_T k = MCW_FN(mcw__vmf_ok)(kappa) ? kappa : MCW_NAN; /* invariant: NaN propagates */
+    return MCW_INV_4PI * MCW_EXP(-k * t) / MCW_FN(mcw__vmf_r)(-k);
 }
 
 /* u.x = F(t) = expm1(-kappa t) / expm1(-2 kappa) (t / 2 at kappa < eps, where the
  * first-order term kappa (1 - t / 2) t / 2 is below an ulp), in [0, 1 - ulp]. */
 static inline MCW_T MCW_FN(mcw__vmf_u)(MCW_T t, MCW_T kappa) {
-    MCW_T u = kappa < MCW_EPS ? MCW_R(0.5) * t : MCW_EXPM1(-kappa * t) / MCW_EXPM1(-2 * kappa);
-    return MCW_FN(mcw__vmf_ok)(kappa) ? MCW_FN(mcw__clamp_open)(u) : MCW_NAN;
+    MCW_T k = MCW_FN(mcw__vmf_ok)(kappa) ? kappa : MCW_NAN; /* invariant: NaN propagates */
+    /* k < eps as a per-point test t <= lim (t >= 0 or NaN): lim = +inf for k < eps, -inf
+     * above, NaN at k = eps and for a NaN k; a test of k itself would be an invariant
+     * condition, which GCC 12 does not vectorise */
+    MCW_T lim = (MCW_EPS - k) * (MCW_T)HUGE_VAL;
+    MCW_T u = t <= lim ? MCW_R(0.5) * t : MCW_EXPM1(-k * t) / MCW__VMF_EXPM1K(-2 * k);
+    return MCW_FN(mcw__clamp_open)(u);
 }
 
 /** Direction from the von Mises-Fisher distribution of concentration kappa about +z
@@ -154,3 +177,6 @@ static inline MCW_VEC2 MCW_FN(mcw_von_mises_fisher_axis_to_square)(MCW_VEC3 w, M
     return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__vmf_u)(MCW_FN(mcw_one_minus_cos)(w, axis), kappa),
                                  MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(l.y, l.x)));
 }
+
+#undef MCW__VMF_EXPK
+#undef MCW__VMF_EXPM1K
