@@ -769,7 +769,9 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_triangle_to_square)(MCW_VEC3 w,
     e1 = MCW_FN(mcw__sph_tri_area)(x1, y1, 1, tw, n, tri, &c1);
     k = !(e0 <= MCW_R(0.5));
     u_area = k ? 1 - e1 : e0;
-    cb = MCW_FN(mcw__add3)(k ? c1 : c0, tri.vb[k]); /* C'' - B = (C'' - V) + (V - B) */
+    /* C'' - B = (C'' - V) + (V - B), chosen per component (an index k differing between
+     * lanes would keep the struct in memory and the loop scalar) */
+    cb = MCW_FN(mcw__add3)(MCW_FN(mcw__sel3)(k, c0, c1), MCW_FN(mcw__sel3)(k, tri.vb[0], tri.vb[1]));
     MCW_FN(mcw__sph_tri_tmax)(cb, tri, &t_max, &two_minus_t_max);
     (void)two_minus_t_max;
     return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(t_max > 0 ? t / t_max : MCW_R(0.0)),
