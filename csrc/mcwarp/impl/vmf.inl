@@ -57,37 +57,41 @@ static inline MCW_T MCW_FN(mcw__log1p_ratio)(MCW_T x) {
     return x != 0 ? MCW_LOG1P(x) / x : MCW_R(1.0);
 }
 
-/* (exp(2 k) - 1) / (2 k) for k = kappa or -kappa: 1 + k at |k| < eps (the next term,
- * 2 k^2 / 3, is below eps^2), else expm1(2 k) / k / 2, which cannot overflow in 2 k; for
- * k = -kappa it is about 1 / (2 kappa) > 0 for every finite kappa (subnormal beyond
- * kappa = 4e37 in float32, so the pdf stays finite: about kappa / (2 pi)). */
-static inline MCW_T MCW_FN(mcw__vmf_r)(MCW_T k) {
-    /* both sides computed, then selected: in a batch loop (k invariant) the select then
-     * picks between two hoisted values instead of guarding expm1's own selects */
-    MCW_T r = MCW_R(0.5) * (MCW__VMF_EXPM1K(2 * k) / k);
+/* (exp(2 k) - 1) / (2 k) for k = kappa or -kappa, given em = expm1(2 k): 1 + k at
+ * |k| < eps (the next term, 2 k^2 / 3, is below eps^2), else em / k / 2, which cannot
+ * overflow in 2 k; for k = -kappa it is about 1 / (2 kappa) > 0 for every finite kappa
+ * (subnormal beyond kappa = 4e37 in float32, so the pdf stays finite: about
+ * kappa / (2 pi)).  Both sides are computed, then selected: in a batch loop (k invariant)
+ * that is a select between two hoisted values. */
+static inline MCW_T MCW_FN(mcw__vmf_r)(MCW_T k, MCW_T em) {
+    MCW_T r = MCW_R(0.5) * (em / k);
     return MCW_FABS(k) < MCW_EPS ? 1 + k : r;
 }
 
 /* t = 1 - cos(theta) and s = 2 - t = 1 + cos(theta) of the vMF sample u (clamped to
- * [0, 1 - ulp]), both to a few ulps relative (see the comment at the top). */
+ * [0, 1 - ulp]), both to a few ulps relative (see the comment at the top): the smaller of
+ * the two from its stable form, the other (in [1, 2]) as 2 minus it.  t <= 1 exactly for
+ * v <= F(1) = 1 / (1 + exp(-kappa)) (>= 1/2), so t is the small one there; above it s,
+ * from its own form while kappa <= 40; beyond 40, F(1) rounds to 1 (t <= 0.92 for every
+ * v), and expm1(2 kappa) may overflow.  One log1p per point serves both forms (its
+ * argument selected per point), plus the log of the second form of t.
+ * The validity check is a factor (1 or NaN) of the results and the kappa <= 40 test a
+ * copysign, never a select of a per-point value on an invariant condition, which GCC 12
+ * would not vectorise (nor an invariant select it can thread through the others). */
 static inline void MCW_FN(mcw__vmf_ts)(MCW_T u, MCW_T kappa, MCW_T *t_out, MCW_T *s_out) {
-    /* The validity check and the kappa <= 40 test select loop-invariant values (an invalid
-     * kappa becomes NaN, which propagates), never a per-point result: a batch loop hoists
-     * them and vectorises the rest. */
-    MCW_T k = MCW_FN(mcw__vmf_ok)(kappa) ? kappa : MCW_NAN;
-    /* s from its own form for v > vs: vs = 1/2 for k <= 40, else 2 (never); copysign, not a
-     * select, which GCC would keep in the loop */
-    MCW_T vs = MCW_R(1.25) - MCW_COPYSIGN(MCW_R(0.75), 40 - k);
+    MCW_T k = kappa, one = MCW_FN(mcw__vmf_ok)(kappa) ? MCW_R(1.0) : MCW_NAN;
+    MCW_T e = MCW__VMF_EXPM1K(-2 * k), e2 = MCW__VMF_EXPK(-2 * k), ep = MCW__VMF_EXPM1K(2 * k);
+    MCW_T rm = MCW_FN(mcw__vmf_r)(-k, e), rp = MCW_FN(mcw__vmf_r)(k, ep);
+    /* F(1), plus 1.5 (never reached) for k > 40 */
+    MCW_T vt = 1 / (1 + MCW_SQRT(e2)) + (MCW_R(0.75) - MCW_COPYSIGN(MCW_R(0.75), 40 - k));
     MCW_T v = MCW_FN(mcw__clamp_open)(u), w = 1 - v; /* w exact for v >= 1/2 */
-    MCW_T e = MCW__VMF_EXPM1K(-2 * k), e2 = MCW__VMF_EXPK(-2 * k);
     MCW_T x = v * e;
-    MCW_T t = x >= MCW_R(-0.5)
-                  ? 2 * v * MCW_FN(mcw__log1p_ratio)(x) * MCW_FN(mcw__vmf_r)(-k)
-                  : -MCW_LOG(w + v * e2) / k;
-    MCW_T ep = MCW__VMF_EXPM1K(2 * k);
-    MCW_T sa = 2 * w * MCW_FN(mcw__log1p_ratio)(w * ep) * MCW_FN(mcw__vmf_r)(k);
-    *t_out = t;
-    *s_out = v > vs ? sa : 2 - t;
+    int upper = v > vt; /* s from its form; else t */
+    MCW_T q = MCW_FN(mcw__log1p_ratio)(upper ? w * ep : x);
+    MCW_T tf = x >= MCW_R(-0.5) ? 2 * v * q * rm : -MCW_LOG(w + v * e2) / k;
+    MCW_T sf = 2 * w * q * rp;
+    *t_out = (upper ? 2 - sf : tf) * one;
+    *s_out = (upper ? sf : 2 - tf) * one;
 }
 
 /* The +z lobe direction of the sample u. */
@@ -104,7 +108,7 @@ static inline MCW_VEC3 MCW_FN(mcw__vmf_local)(MCW_VEC2 u, MCW_T kappa) {
  * exp(-kappa t) without 0/0 at kappa = 0. */
 static inline MCW_T MCW_FN(mcw__vmf_density)(MCW_T t, MCW_T kappa) {
     MCW_T k = MCW_FN(mcw__vmf_ok)(kappa) ? kappa : MCW_NAN; /* invariant: NaN propagates */
-    return MCW_INV_4PI * MCW_EXP(-k * t) / MCW_FN(mcw__vmf_r)(-k);
+    return MCW_INV_4PI * MCW_EXP(-k * t) / MCW_FN(mcw__vmf_r)(-k, MCW__VMF_EXPM1K(-2 * k));
 }
 
 /* u.x = F(t) = expm1(-kappa t) / expm1(-2 kappa) (t / 2 at kappa < eps, where the
