@@ -19,8 +19,11 @@
  * sin(theta) = sqrt(t (2 - t)) needs 2 - t accurately where t -> 2 (kappa < 40, u -> 1);
  * by the symmetry t -> 2 - t, u -> 1 - u, kappa -> -kappa,
  *     2 - t = 2 (1 - u) q((1 - u) expm1(2 kappa)) expm1(2 kappa) / (2 kappa),
- * used for u > 1/2 and kappa <= 40 (expm1(80) is finite in float32); elsewhere t <= 1 (for
- * u <= 1/2) or t <= -log(2^-53) / 40 < 0.92 (kappa > 40), so 2 - t does not cancel.
+ * used for u > F(1) = 1 / (1 + exp(-kappa)) (there s < 1 < t, and t = 2 - s) and
+ * kappa <= 40 (expm1(80) is finite in float32); elsewhere t <= 1 (u <= F(1)) or
+ * t <= -log(2^-53) / 40 < 0.92 (kappa > 40), so s = 2 - t does not cancel.  One log1p per
+ * point serves both forms (its argument selected per point); the functions of kappa alone
+ * come from libm (see MCW__VMF_EXPK below), computed once per batch call.
  * Nothing computes exp(2 kappa) for large kappa or sinh: kappa up to the largest finite
  * float works.  The pdf uses -expm1(-2 kappa) in its normaliser and t from
  * (x^2 + y^2) / (1 + z) (mcw__one_minus_z) or mcw_one_minus_cos about an axis, never
