@@ -19,14 +19,30 @@
  * sin(theta) = sqrt(t (2 - t)) needs 2 - t accurately where t -> 2 (kappa < 40, u -> 1);
  * by the symmetry t -> 2 - t, u -> 1 - u, kappa -> -kappa,
  *     2 - t = 2 (1 - u) q((1 - u) expm1(2 kappa)) expm1(2 kappa) / (2 kappa),
- * used for u > 1/2 and kappa <= 40 (expm1(80) is finite in float32); elsewhere t <= 1 (for
- * u <= 1/2) or t <= -log(2^-53) / 40 < 0.92 (kappa > 40), so 2 - t does not cancel.
+ * used for u > F(1) = 1 / (1 + exp(-kappa)) (there s < 1 < t, and t = 2 - s) and
+ * kappa <= 40 (expm1(80) is finite in float32); elsewhere t <= 1 (u <= F(1)) or
+ * t <= -log(2^-53) / 40 < 0.92 (kappa > 40), so s = 2 - t does not cancel.  One log1p per
+ * point serves both forms (its argument selected per point); the functions of kappa alone
+ * come from libm (see MCW__VMF_EXPK below), computed once per batch call.
  * Nothing computes exp(2 kappa) for large kappa or sinh: kappa up to the largest finite
  * float works.  The pdf uses -expm1(-2 kappa) in its normaliser and t from
  * (x^2 + y^2) / (1 + z) (mcw__one_minus_z) or mcw_one_minus_cos about an axis, never
  * 1 - z.  Valid kappa: finite and >= 0; outside (negative, NaN, Inf) every function of
  * this scalar API returns NaN, and the batch API rejects it with a status.
  */
+
+/* exp and expm1 of arguments made of kappa alone, which are loop-invariant in a batch
+ * call: libm's, whose calls (const, with -fno-math-errno) a batch loop computes once before
+ * it.  mcwarp's vectorisable MCW_EXP / MCW_EXPM1 are for per-point arguments: on an
+ * invariant one GCC 12 keeps their range checks in the loop as selects on an invariant
+ * condition, which it cannot vectorise (the whole kernel then stays scalar). */
+#if MCW_PREC == 32
+#define MCW__VMF_EXPK expf
+#define MCW__VMF_EXPM1K expm1f
+#else
+#define MCW__VMF_EXPK exp
+#define MCW__VMF_EXPM1K expm1
+#endif
 
 /* Validate a concentration for the batch kernels: finite and >= 0. */
 static inline int MCW_FN(mcw__param_kappa)(MCW_T in, MCW_T *out) {
@@ -36,7 +52,7 @@ static inline int MCW_FN(mcw__param_kappa)(MCW_T in, MCW_T *out) {
 
 /* 1 for a valid kappa, else 0. */
 static inline int MCW_FN(mcw__vmf_ok)(MCW_T kappa) {
-    return kappa >= 0 && isfinite(kappa);
+    return kappa >= 0 && kappa < (MCW_T)HUGE_VAL; /* not isfinite: it keeps loops scalar */
 }
 
 /* log1p(x) / x for x > -1, 1 at x = 0 (and for |x| so small that log1p(x) == x). */
@@ -44,32 +60,41 @@ static inline MCW_T MCW_FN(mcw__log1p_ratio)(MCW_T x) {
     return x != 0 ? MCW_LOG1P(x) / x : MCW_R(1.0);
 }
 
-/* (exp(2 k) - 1) / (2 k) for k = kappa or -kappa: 1 + k at |k| < eps (the next term,
- * 2 k^2 / 3, is below eps^2), else expm1(2 k) / k / 2, which cannot overflow in 2 k; for
- * k = -kappa it is about 1 / (2 kappa) > 0 for every finite kappa (subnormal beyond
- * kappa = 4e37 in float32, so the pdf stays finite: about kappa / (2 pi)). */
-static inline MCW_T MCW_FN(mcw__vmf_r)(MCW_T k) {
-    return MCW_FABS(k) < MCW_EPS ? 1 + k : MCW_R(0.5) * (MCW_EXPM1(2 * k) / k);
+/* (exp(2 k) - 1) / (2 k) for k = kappa or -kappa, given em = expm1(2 k): 1 + k at
+ * |k| < eps (the next term, 2 k^2 / 3, is below eps^2), else em / k / 2, which cannot
+ * overflow in 2 k; for k = -kappa it is about 1 / (2 kappa) > 0 for every finite kappa
+ * (subnormal beyond kappa = 4e37 in float32, so the pdf stays finite: about
+ * kappa / (2 pi)).  Both sides are computed, then selected: in a batch loop (k invariant)
+ * that is a select between two hoisted values. */
+static inline MCW_T MCW_FN(mcw__vmf_r)(MCW_T k, MCW_T em) {
+    MCW_T r = MCW_R(0.5) * (em / k);
+    return MCW_FABS(k) < MCW_EPS ? 1 + k : r;
 }
 
 /* t = 1 - cos(theta) and s = 2 - t = 1 + cos(theta) of the vMF sample u (clamped to
- * [0, 1 - ulp]), both to a few ulps relative (see the comment at the top). */
+ * [0, 1 - ulp]), both to a few ulps relative (see the comment at the top): the smaller of
+ * the two from its stable form, the other (in [1, 2]) as 2 minus it.  t <= 1 exactly for
+ * v <= F(1) = 1 / (1 + exp(-kappa)) (>= 1/2), so t is the small one there; above it s,
+ * from its own form while kappa <= 40; beyond 40, F(1) rounds to 1 (t <= 0.92 for every
+ * v), and expm1(2 kappa) may overflow.  One log1p per point serves both forms (its
+ * argument selected per point), plus the log of the second form of t.
+ * The validity check is a factor (1 or NaN) of the results and the kappa <= 40 test a
+ * copysign, never a select of a per-point value on an invariant condition, which GCC 12
+ * would not vectorise (nor an invariant select it can thread through the others). */
 static inline void MCW_FN(mcw__vmf_ts)(MCW_T u, MCW_T kappa, MCW_T *t_out, MCW_T *s_out) {
+    MCW_T k = kappa, one = MCW_FN(mcw__vmf_ok)(kappa) ? MCW_R(1.0) : MCW_NAN;
+    MCW_T e = MCW__VMF_EXPM1K(-2 * k), e2 = MCW__VMF_EXPK(-2 * k), ep = MCW__VMF_EXPM1K(2 * k);
+    MCW_T rm = MCW_FN(mcw__vmf_r)(-k, e), rp = MCW_FN(mcw__vmf_r)(k, ep);
+    /* F(1), plus 1.5 (never reached) for k > 40 */
+    MCW_T vt = 1 / (1 + MCW_SQRT(e2)) + (MCW_R(0.75) - MCW_COPYSIGN(MCW_R(0.75), 40 - k));
     MCW_T v = MCW_FN(mcw__clamp_open)(u), w = 1 - v; /* w exact for v >= 1/2 */
-    MCW_T e = MCW_EXPM1(-2 * kappa);
     MCW_T x = v * e;
-    MCW_T t = x >= MCW_R(-0.5)
-                  ? 2 * v * MCW_FN(mcw__log1p_ratio)(x) * MCW_FN(mcw__vmf_r)(-kappa)
-                  : -MCW_LOG(w + v * MCW_EXP(-2 * kappa)) / kappa;
-    MCW_T s;
-    if (v > MCW_R(0.5) && kappa <= 40) {
-        MCW_T ep = MCW_EXPM1(2 * kappa);
-        s = 2 * w * MCW_FN(mcw__log1p_ratio)(w * ep) * MCW_FN(mcw__vmf_r)(kappa);
-    } else {
-        s = 2 - t;
-    }
-    *t_out = MCW_FN(mcw__vmf_ok)(kappa) ? t : MCW_NAN;
-    *s_out = MCW_FN(mcw__vmf_ok)(kappa) ? s : MCW_NAN;
+    int upper = v > vt; /* s from its form; else t */
+    MCW_T q = MCW_FN(mcw__log1p_ratio)(upper ? w * ep : x);
+    MCW_T tf = x >= MCW_R(-0.5) ? 2 * v * q * rm : -MCW_LOG(w + v * e2) / k;
+    MCW_T sf = 2 * w * q * rp;
+    *t_out = (upper ? 2 - sf : tf) * one;
+    *s_out = (upper ? sf : 2 - tf) * one;
 }
 
 /* The +z lobe direction of the sample u. */
@@ -85,15 +110,20 @@ static inline MCW_VEC3 MCW_FN(mcw__vmf_local)(MCW_VEC2 u, MCW_T kappa) {
  * r = (1 - exp(-2 kappa)) / (2 kappa), which is kappa / (2 pi (1 - exp(-2 kappa)))
  * exp(-kappa t) without 0/0 at kappa = 0. */
 static inline MCW_T MCW_FN(mcw__vmf_density)(MCW_T t, MCW_T kappa) {
-    MCW_T p = MCW_INV_4PI * MCW_EXP(-kappa * t) / MCW_FN(mcw__vmf_r)(-kappa);
-    return MCW_FN(mcw__vmf_ok)(kappa) ? p : MCW_NAN;
+    MCW_T k = MCW_FN(mcw__vmf_ok)(kappa) ? kappa : MCW_NAN; /* invariant: NaN propagates */
+    return MCW_INV_4PI * MCW_EXP(-k * t) / MCW_FN(mcw__vmf_r)(-k, MCW__VMF_EXPM1K(-2 * k));
 }
 
 /* u.x = F(t) = expm1(-kappa t) / expm1(-2 kappa) (t / 2 at kappa < eps, where the
  * first-order term kappa (1 - t / 2) t / 2 is below an ulp), in [0, 1 - ulp]. */
 static inline MCW_T MCW_FN(mcw__vmf_u)(MCW_T t, MCW_T kappa) {
-    MCW_T u = kappa < MCW_EPS ? MCW_R(0.5) * t : MCW_EXPM1(-kappa * t) / MCW_EXPM1(-2 * kappa);
-    return MCW_FN(mcw__vmf_ok)(kappa) ? MCW_FN(mcw__clamp_open)(u) : MCW_NAN;
+    MCW_T k = MCW_FN(mcw__vmf_ok)(kappa) ? kappa : MCW_NAN; /* invariant: NaN propagates */
+    /* k < eps as a per-point test t <= lim (t >= 0 or NaN): lim = +inf for k < eps, -inf
+     * above, NaN at k = eps and for a NaN k; a test of k itself would be an invariant
+     * condition, which GCC 12 does not vectorise */
+    MCW_T lim = (MCW_EPS - k) * (MCW_T)HUGE_VAL;
+    MCW_T u = t <= lim ? MCW_R(0.5) * t : MCW_EXPM1(-k * t) / MCW__VMF_EXPM1K(-2 * k);
+    return MCW_FN(mcw__clamp_open)(u);
 }
 
 /** Direction from the von Mises-Fisher distribution of concentration kappa about +z
@@ -154,3 +184,6 @@ static inline MCW_VEC2 MCW_FN(mcw_von_mises_fisher_axis_to_square)(MCW_VEC3 w, M
     return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__vmf_u)(MCW_FN(mcw_one_minus_cos)(w, axis), kappa),
                                  MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(l.y, l.x)));
 }
+
+#undef MCW__VMF_EXPK
+#undef MCW__VMF_EXPM1K
