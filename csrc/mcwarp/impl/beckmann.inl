@@ -163,10 +163,13 @@ static inline MCW_T MCW_FN(mcw_beckmann_g2)(MCW_VEC3 wo, MCW_VEC2 alpha, MCW_VEC
  *  (alpha <= 0 or NaN gives NaN). */
 static inline MCW_VEC3 MCW_FN(mcw_square_to_beckmann)(MCW_VEC2 u, MCW_VEC2 alpha) {
     MCW_T rho = MCW_SQRT(-MCW_LOG1P(-MCW_FN(mcw__clamp_open)(u.x))), sn, cs, px, py, n;
+    /* an invalid alpha is replaced by NaN (an invariant select of the argument, not of the
+     * result: the batch loop vectorises), which every component then carries */
+    int ok = alpha.x > 0 && alpha.y > 0;
+    MCW_T ax = ok ? alpha.x : MCW_NAN, ay = ok ? alpha.y : MCW_NAN;
     MCW_FN(mcw_sincos_turns)(MCW_FN(mcw__clamp01)(u.y), &sn, &cs);
-    if (!(alpha.x > 0 && alpha.y > 0)) return MCW_FN(mcw_make_vec3)(MCW_NAN, MCW_NAN, MCW_NAN);
-    px = alpha.x * rho * cs;
-    py = alpha.y * rho * sn;
+    px = ax * rho * cs;
+    py = ay * rho * sn;
     n = MCW_SQRT(1 + px * px + py * py);
     return MCW_FN(mcw_make_vec3)(px / n, py / n, 1 / n);
 }
@@ -174,8 +177,9 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_beckmann)(MCW_VEC2 u, MCW_VEC2 alpha
 /** Density of mcw_square_to_beckmann per unit solid angle: D(m) cos(theta_m) =
  *  exp(-q) / (pi ax ay mz^3) for m.z > 0, else 0 (q from the slopes, see mcw_beckmann_d). */
 static inline MCW_T MCW_FN(mcw_square_to_beckmann_pdf)(MCW_VEC3 m, MCW_VEC2 alpha) {
-    MCW_T p = MCW_FN(mcw__beckmann_d)(m, alpha) * m.z;
-    return alpha.x > 0 && alpha.y > 0 ? p : MCW_NAN;
+    /* times an invariant 1 or NaN (p * 1 is p, also -0): the batch loop vectorises */
+    MCW_T ok = alpha.x > 0 && alpha.y > 0 ? MCW_R(1.0) : MCW_NAN;
+    return MCW_FN(mcw__beckmann_d)(m, alpha) * m.z * ok;
 }
 
 /** Inverse of mcw_square_to_beckmann, in [0, 1 - ulp]^2: u.x = -expm1(-rho^2) with
@@ -183,11 +187,12 @@ static inline MCW_T MCW_FN(mcw_square_to_beckmann_pdf)(MCW_VEC3 m, MCW_VEC2 alph
  *  at phi = 0).  Normals on or below the horizon map to u.x = 1 - ulp. */
 static inline MCW_VEC2 MCW_FN(mcw_beckmann_to_square)(MCW_VEC3 m, MCW_VEC2 alpha) {
     MCW_T sx = m.x / alpha.x, sy = m.y / alpha.y, ux = MCW_ONE_MINUS_EPS;
+    MCW_T ok = alpha.x > 0 && alpha.y > 0 ? MCW_R(1.0) : MCW_NAN; /* invariant, see above */
     if (m.z > 0) {
         MCW_T px = sx / m.z, py = sy / m.z;
         ux = MCW_FN(mcw__clamp_open)(-MCW_EXPM1(-(px * px + py * py)));
     }
-    if (!(alpha.x > 0 && alpha.y > 0)) ux = MCW_NAN;
+    ux = ux * ok;
     return MCW_FN(mcw_make_vec2)(ux, MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(sy, sx)));
 }
 

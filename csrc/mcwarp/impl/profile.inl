@@ -43,6 +43,17 @@
  * -12.7353. */
 #define MCW__NORMAL_U_MIN MCW_R(0x1p-122)
 
+/* ------------------------------------------------------------------ invariant checks */
+
+/* x if ok, else NaN, by arithmetic: x * 1 / 1 is x (also -0 and inf), x * 0 / 0 is NaN.
+ * No select: where ok and x are loop-invariant (a parameter check in a batch loop), GCC 12
+ * hoists this and everything computed from it, whereas a select `ok ? x : NaN` of a
+ * computed x stays in the loop and keeps the loop scalar. */
+static inline MCW_T MCW_FN(mcw__nan_unless)(int ok, MCW_T x) {
+    MCW_T k = (MCW_T)ok;
+    return x * k / k;
+}
+
 /* ------------------------------------------------------------------ exact products */
 
 /* (mcw__prod_err, the exact error of a product, is in impl/common.inl.) */
@@ -148,8 +159,11 @@ static inline int MCW_FN(mcw__param_ends)(const MCW_T *in, MCW_VEC2 *out) {
  * neither overflow nor underflow; NaN for ends out of range. */
 static inline MCW_VEC2 MCW_FN(mcw__unit_ends)(MCW_T a, MCW_T b) {
     MCW_T s = a > b ? a : b;
-    int ok = a >= 0 && b >= 0 && s > 0 && isfinite(s);
-    return ok ? MCW_FN(mcw_make_vec2)(a / s, b / s) : MCW_FN(mcw_make_vec2)(MCW_NAN, MCW_NAN);
+    /* the divisor is made NaN, not the result (a / NaN is NaN), by arithmetic: no select,
+     * so the batch loops hoist it where the ends are invariant */
+    int ok = (a >= 0) & (b >= 0) & (s > 0) & (s < (MCW_T)HUGE_VAL);
+    s = MCW_FN(mcw__nan_unless)(ok, s);
+    return MCW_FN(mcw_make_vec2)(a / s, b / s);
 }
 
 /* Sample the linear density (1 - x) a + x b on [0, 1] (a, b unit ends, max(a, b) = 1):
@@ -227,8 +241,9 @@ static inline MCW_VEC4 MCW_FN(mcw__unit_corners)(MCW_VEC4 c) {
     MCW_T t = c.z > c.w ? c.z : c.w;
     int ok;
     s = s > t ? s : t;
-    ok = c.x >= 0 && c.y >= 0 && c.z >= 0 && c.w >= 0 && s > 0 && isfinite(s);
-    if (!ok) s = MCW_NAN;
+    /* no branch, no isfinite (s >= 0 there), no select: the batch loops vectorise */
+    ok = (c.x >= 0) & (c.y >= 0) & (c.z >= 0) & (c.w >= 0) & (s > 0) & (s < (MCW_T)HUGE_VAL);
+    s = MCW_FN(mcw__nan_unless)(ok, s);
     c.x /= s;
     c.y /= s;
     c.z /= s;
@@ -277,9 +292,10 @@ static inline MCW_VEC2 MCW_FN(mcw_bilinear_to_square)(MCW_VEC2 p, MCW_VEC4 corne
     MCW_VEC2 row = MCW_FN(mcw__bilinear_row)(y, c);
     /* at a row of zero density (y = 0 or 1 with both of its corners 0) any u.x will do:
      * take the uniform cdf there rather than 0/0 */
-    MCW_T ux = row.x == row.x ? MCW_FN(mcw__linear_cdf)(p.x, row)
-                              : (c.x == c.x && y == y ? MCW_FN(mcw__clamp_open)(p.x < 0 ? MCW_R(0.0) : p.x)
-                                                      : MCW_NAN);
+    MCW_T uc = MCW_FN(mcw__linear_cdf)(p.x, row);
+    MCW_T uf = MCW_FN(mcw__clamp_open)(p.x < 0 ? MCW_R(0.0) : p.x);
+    /* both evaluated and selected (no branch: the batch loop vectorises) */
+    MCW_T ux = row.x == row.x ? uc : ((c.x == c.x) & (y == y) ? uf : MCW_NAN);
     return MCW_FN(mcw_make_vec2)(ux, uy);
 }
 
@@ -302,6 +318,26 @@ static inline MCW_T MCW_FN(mcw__exp_rate)(MCW_T rate, MCW_T x_max) {
     return rate > 0 && rate < (MCW_T)HUGE_VAL && x_max > 0 ? rate : MCW_NAN;
 }
 
+/* e^(-a) and e^(-a) - 1, the truncation terms of the exponential profile: separate
+ * functions that GCC and Clang do not inline but know to be const (they read no memory),
+ * so that a loop with an invariant a (a batch kernel) calls them once, before the loop.
+ * Inlined, the branch-free exp and expm1 of an invariant argument were threaded into
+ * invariant branches that stayed in the loop and kept it scalar.  Other compilers: plain
+ * static inline functions. */
+#ifndef MCW__CONST_FN
+#if defined(__GNUC__) || defined(__clang__)
+#define MCW__CONST_FN static __attribute__((const, noinline, unused))
+#else
+#define MCW__CONST_FN static inline
+#endif
+#endif
+MCW__CONST_FN MCW_T MCW_FN(mcw__exp_neg_call)(MCW_T a) {
+    return MCW_EXP(-a);
+}
+MCW__CONST_FN MCW_T MCW_FN(mcw__expm1_neg_call)(MCW_T a) {
+    return MCW_EXPM1(-a);
+}
+
 /** Point of [0, x_max] from the exponential density rate e^(-rate x), truncated at x_max
  *  and normalised (per unit length), u in [0, 1]; x_max = inf is the untruncated one.
  *  Cdf inversion with E = expm1(-rate x_max) (-1 when untruncated):
@@ -317,9 +353,9 @@ static inline MCW_T MCW_FN(mcw_interval_to_exponential)(MCW_T u, MCW_T rate, MCW
     MCW_T r = MCW_FN(mcw__exp_rate)(rate, x_max);
     MCW_T v = MCW_FN(mcw__clamp_open)(u);
     MCW_T a = r * x_max;
-    MCW_T ve = v * MCW_EXPM1(-a);
+    MCW_T ve = v * MCW_FN(mcw__expm1_neg_call)(a);
     /* both logarithms are evaluated and one selected (no branch: the batch loop vectorises) */
-    MCW_T l1 = MCW_LOG1P(ve), l2 = MCW_LOG((1 - v) + v * MCW_EXP(-a));
+    MCW_T l1 = MCW_LOG1P(ve), l2 = MCW_LOG((1 - v) + v * MCW_FN(mcw__exp_neg_call)(a));
     MCW_T l = ve > MCW_R(-0.5) ? l1 : l2;
     MCW_T x = MCW_R(0.0) - l / r;
     return x > x_max ? x_max : x;
@@ -332,7 +368,8 @@ static inline MCW_T MCW_FN(mcw_interval_to_exponential)(MCW_T u, MCW_T rate, MCW
 static inline MCW_T MCW_FN(mcw_interval_to_exponential_pdf)(MCW_T x, MCW_T rate, MCW_T x_max) {
     MCW_T r = MCW_FN(mcw__exp_rate)(rate, x_max);
     MCW_T h = r * x;
-    MCW_T p = r * MCW_FN(mcw__exp_neg2)(h, MCW_FN(mcw__prod_err)(r, x, h)) / -MCW_EXPM1(-r * x_max);
+    MCW_T p = r * MCW_FN(mcw__exp_neg2)(h, MCW_FN(mcw__prod_err)(r, x, h)) /
+              -MCW_FN(mcw__expm1_neg_call)(r * x_max);
     return x >= 0 && x <= x_max ? p : (x == x && r == r ? MCW_R(0.0) : MCW_NAN);
 }
 
