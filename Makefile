@@ -22,7 +22,7 @@ HEADERS := $(wildcard csrc/mcwarp/*.h csrc/mcwarp/impl/*.h csrc/mcwarp/impl/*.in
 SOURCES := $(ALL_MODULES:%=csrc/%.c) csrc/registry.c
 upper = $(shell echo $(1) | tr a-z A-Z)
 # C tests of the modules that are not registry warps (tests/c/test_<name>.c).
-NONWARP_TESTS := tabulated mis estimator multijitter vmath pointsets
+NONWARP_TESTS := tabulated mis estimator multijitter vmath pointsets erfc
 SELECT := -DMCW_SELECT_MODULES $(foreach m,$(MODULES),-DMCW_HAVE_$(call upper,$(m))=1)
 
 .PHONY: all test test-c test-headers test-select test-py report bench bench-driver bench-peers docs chi2-summary accuracy lib clean \

@@ -37,16 +37,24 @@
 #endif
 /* The bracket of the slope x of the visible-normal sampler: C(-30) and 1 - C(30)
  * underflow to 0 in both precisions, far below the clamped u. */
+/* The erfc of Lambda and G1: float32 has mcwarp's vectorisable one (impl/vmath.inl,
+ * 0.501 ulp), float64 libm's.  The visible-normal functions (not vectorised: a Newton
+ * iteration) keep libm's erfc in both precisions (MCW_ERFC), so their samples are those
+ * the accuracy table measured. */
+#if MCW_PREC == 32
+#define MCW__BK_ERFC mcw_erfc_f32
+#else
+#define MCW__BK_ERFC erfc
+#endif
 #define MCW__BK_X_LIMIT MCW_R(30.0)
 #define MCW__BK_MAX_ITER 32
 
 /* sqrt(x^2 + y^2) without overflow or underflow of the squares. */
 static inline MCW_T MCW_FN(mcw__beckmann_hypot)(MCW_T x, MCW_T y) {
-    MCW_T ax = MCW_FABS(x), ay = MCW_FABS(y), m = ax > ay ? ax : ay, rx, ry;
-    if (!(m > 0)) return m == m ? MCW_R(0.0) : m;
-    rx = ax / m;
-    ry = ay / m;
-    return m * MCW_SQRT(rx * rx + ry * ry);
+    MCW_T ax = MCW_FABS(x), ay = MCW_FABS(y), m = ax > ay ? ax : ay;
+    MCW_T d = m > 0 ? m : MCW_R(1.0); /* both evaluated, one selected: no branch */
+    MCW_T rx = ax / d, ry = ay / d, h = m * MCW_SQRT(rx * rx + ry * ry);
+    return m > 0 ? h : (m == m ? MCW_R(0.0) : m);
 }
 
 /* sigma = sqrt(ax^2 wx^2 + ay^2 wy^2): the direction's distance from the pole in the
@@ -64,15 +72,20 @@ static inline MCW_T MCW_FN(mcw__beckmann_sigma)(MCW_VEC3 w, MCW_VEC2 alpha) {
  * a = +inf gives 0; a is taken >= 2^-63 / 2^-511 (MCW_SQRT_MIN), so the horizon gives a
  * large finite value. */
 static inline MCW_T MCW_FN(mcw__beckmann_lambda_a)(MCW_T a) {
-    MCW_T e, k;
+    MCW_T e, k, closed, cf;
     int i;
     a = a > MCW_SQRT_MIN ? a : MCW_SQRT_MIN;
     e = MCW_EXP(-a * a);
-    if (a < 2) return MCW_R(0.5) * (e / (a * MCW__BK_SQRT_PI) - MCW_ERFC(a));
-    if (!(a < (MCW_T)INFINITY)) return MCW_R(0.0);
+    /* both forms are evaluated and one selected, the fraction's loop unrolled (no branch:
+     * the batch loops vectorise where erfc does) */
+    closed = MCW_R(0.5) * (e / (a * MCW__BK_SQRT_PI) - MCW__BK_ERFC(a));
     k = MCW_R(0.0);
+#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+#pragma GCC unroll 64
+#endif
     for (i = MCW__BK_CF_TERMS; i >= 1; --i) k = (MCW_R(0.5) * (MCW_T)i) / (a + k);
-    return e * k / (MCW_R(2.0) * MCW__BK_SQRT_PI * a * (a + k));
+    cf = e * k / (MCW_R(2.0) * MCW__BK_SQRT_PI * a * (a + k));
+    return a < 2 ? closed : (a < (MCW_T)INFINITY ? cf : MCW_R(0.0));
 }
 
 /* 1 / (cos(theta) (1 + Lambda)) of a direction with |wz| = cos(theta) and sigma: the
@@ -135,12 +148,28 @@ static inline MCW_T MCW_FN(mcw_beckmann_lambda)(MCW_VEC3 w, MCW_VEC2 alpha) {
  *  exactly at the horizon and has no cancellation.  Symmetric in the sign of w.z (the
  *  caller applies the hemisphere test chi+(w.m), as PBRT does). */
 static inline MCW_T MCW_FN(mcw_beckmann_g1)(MCW_VEC3 w, MCW_VEC2 alpha) {
-    MCW_T sigma = MCW_FN(mcw__beckmann_sigma)(w, alpha), wz = MCW_FABS(w.z), a;
-    if (!(sigma > 0)) return wz == wz ? MCW_R(1.0) : wz;
-    a = wz / sigma;
-    if (a >= 1) return 1 / (1 + MCW_FN(mcw__beckmann_lambda_a)(a));
-    return MCW_R(2.0) * a * MCW__BK_SQRT_PI /
-           (a * MCW__BK_SQRT_PI * MCW_ERFC(-a) + MCW_EXP(-a * a));
+    MCW_T sigma = MCW_FN(mcw__beckmann_sigma)(w, alpha), wz = MCW_FABS(w.z);
+    MCW_T a = wz / (sigma > 0 ? sigma : MCW_R(1.0)); /* used where sigma > 0 */
+    /* both forms are evaluated and one selected (no branch, see mcw__beckmann_lambda_a) */
+    MCW_T hi = 1 / (1 + MCW_FN(mcw__beckmann_lambda_a)(a));
+    MCW_T lo = MCW_R(2.0) * a * MCW__BK_SQRT_PI / (a * MCW__BK_SQRT_PI * MCW__BK_ERFC(-a) + MCW_EXP(-a * a));
+    MCW_T g = a >= 1 ? hi : lo;
+    return sigma > 0 ? g : (wz == wz ? MCW_R(1.0) : wz);
+}
+
+#ifndef MCW__CONST_FN
+#if defined(__GNUC__) || defined(__clang__)
+#define MCW__CONST_FN static __attribute__((const, noinline, unused))
+#else
+#define MCW__CONST_FN static inline
+#endif
+#endif
+/* Lambda(wi) as a call that GCC and Clang do not inline but know to be const, so that a
+ * loop with an invariant wi (the batch G2) evaluates it once, before the loop (inlined,
+ * its selects on invariant values stay in the loop and keep it scalar; see
+ * mcw__exp_neg_call in impl/profile.inl). */
+MCW__CONST_FN MCW_T MCW_FN(mcw__beckmann_lambda_call)(MCW_T wx, MCW_T wy, MCW_T wz, MCW_T ax, MCW_T ay) {
+    return MCW_FN(mcw_beckmann_lambda)(MCW_FN(mcw_make_vec3)(wx, wy, wz), MCW_FN(mcw_make_vec2)(ax, ay));
 }
 
 /** Height-correlated Smith masking-shadowing G2(wo, wi) = 1 / (1 + Lambda(wo) + Lambda(wi))
@@ -149,7 +178,8 @@ static inline MCW_T MCW_FN(mcw_beckmann_g1)(MCW_VEC3 w, MCW_VEC2 alpha) {
  *  tests).  A sum of non-negative terms; about 1e-19 / 1e-153 when either is exactly
  *  grazing (see mcw_beckmann_lambda). */
 static inline MCW_T MCW_FN(mcw_beckmann_g2)(MCW_VEC3 wo, MCW_VEC2 alpha, MCW_VEC3 wi) {
-    return 1 / (1 + MCW_FN(mcw_beckmann_lambda)(wo, alpha) + MCW_FN(mcw_beckmann_lambda)(wi, alpha));
+    return 1 / (1 + MCW_FN(mcw_beckmann_lambda)(wo, alpha) +
+                MCW_FN(mcw__beckmann_lambda_call)(wi.x, wi.y, wi.z, alpha.x, alpha.y));
 }
 
 /* ------------------------------------------------------------------ full distribution */
@@ -403,4 +433,5 @@ static inline MCW_T MCW_FN(mcw_beckmann_visible_reflect_pdf)(MCW_VEC3 wo, MCW_VE
 #undef MCW__BK_U_MIN
 #undef MCW__BK_CF_TERMS
 #undef MCW__BK_X_LIMIT
+#undef MCW__BK_ERFC
 #undef MCW__BK_MAX_ITER

@@ -28,9 +28,10 @@
  *   rate    finite and > 0;   x_max  in (0, inf] (inf: untruncated), not NaN.
  */
 
-/* The two precisions differ in erfc, which the kit does not carry. */
+/* erfc: float32 has mcwarp's vectorisable one (impl/vmath.inl, 0.501 ulp), float64 libm's
+ * (the kit does not carry erfc). */
 #if MCW_PREC == 32
-#define MCW__ERFC erfcf
+#define MCW__ERFC mcw_erfc_f32
 #else
 #define MCW__ERFC erfc
 #endif
