@@ -46,6 +46,11 @@
 #else
 #define MCW__BK_ERFC erfc
 #endif
+/* Lambda and G1 evaluate both of their forms and select (branch-free) in float32, where
+ * the batch loops then vectorise; float64, whose libm erfc keeps the loops scalar, keeps
+ * the branches, which skip the form not needed (measured, branch-free f64 G1: 293 against
+ * 142 ns).  The same formulas either way. */
+#define MCW__BK_BRANCH_FREE (MCW_PREC == 32)
 #define MCW__BK_X_LIMIT MCW_R(30.0)
 #define MCW__BK_MAX_ITER 32
 
@@ -76,16 +81,25 @@ static inline MCW_T MCW_FN(mcw__beckmann_lambda_a)(MCW_T a) {
     int i;
     a = a > MCW_SQRT_MIN ? a : MCW_SQRT_MIN;
     e = MCW_EXP(-a * a);
-    /* both forms are evaluated and one selected, the fraction's loop unrolled (no branch:
-     * the batch loops vectorise where erfc does) */
-    closed = MCW_R(0.5) * (e / (a * MCW__BK_SQRT_PI) - MCW__BK_ERFC(a));
+#if !MCW__BK_BRANCH_FREE
+    if (a < 2) return MCW_R(0.5) * (e / (a * MCW__BK_SQRT_PI) - MCW__BK_ERFC(a));
+    if (!(a < (MCW_T)INFINITY)) return MCW_R(0.0);
+#endif
     k = MCW_R(0.0);
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
-#pragma GCC unroll 64
+#if MCW__BK_BRANCH_FREE && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 8
+#pragma GCC unroll 32
 #endif
     for (i = MCW__BK_CF_TERMS; i >= 1; --i) k = (MCW_R(0.5) * (MCW_T)i) / (a + k);
     cf = e * k / (MCW_R(2.0) * MCW__BK_SQRT_PI * a * (a + k));
+#if MCW__BK_BRANCH_FREE
+    /* float32: both forms are evaluated and one selected, the fraction's loop unrolled
+     * (no branch: the batch loops vectorise) */
+    closed = MCW_R(0.5) * (e / (a * MCW__BK_SQRT_PI) - MCW__BK_ERFC(a));
     return a < 2 ? closed : (a < (MCW_T)INFINITY ? cf : MCW_R(0.0));
+#else
+    (void)closed;
+    return cf;
+#endif
 }
 
 /* 1 / (cos(theta) (1 + Lambda)) of a direction with |wz| = cos(theta) and sigma: the
@@ -150,11 +164,23 @@ static inline MCW_T MCW_FN(mcw_beckmann_lambda)(MCW_VEC3 w, MCW_VEC2 alpha) {
 static inline MCW_T MCW_FN(mcw_beckmann_g1)(MCW_VEC3 w, MCW_VEC2 alpha) {
     MCW_T sigma = MCW_FN(mcw__beckmann_sigma)(w, alpha), wz = MCW_FABS(w.z);
     MCW_T a = wz / (sigma > 0 ? sigma : MCW_R(1.0)); /* used where sigma > 0 */
-    /* both forms are evaluated and one selected (no branch, see mcw__beckmann_lambda_a) */
-    MCW_T hi = 1 / (1 + MCW_FN(mcw__beckmann_lambda_a)(a));
-    MCW_T lo = MCW_R(2.0) * a * MCW__BK_SQRT_PI / (a * MCW__BK_SQRT_PI * MCW__BK_ERFC(-a) + MCW_EXP(-a * a));
-    MCW_T g = a >= 1 ? hi : lo;
+    MCW_T hi, lo, g;
+#if !MCW__BK_BRANCH_FREE
+    if (!(sigma > 0)) return wz == wz ? MCW_R(1.0) : wz;
+    if (a >= 1) return 1 / (1 + MCW_FN(mcw__beckmann_lambda_a)(a));
+#endif
+    lo = MCW_R(2.0) * a * MCW__BK_SQRT_PI / (a * MCW__BK_SQRT_PI * MCW__BK_ERFC(-a) + MCW_EXP(-a * a));
+#if MCW__BK_BRANCH_FREE
+    /* float32: both forms are evaluated and one selected (no branch, see
+     * mcw__beckmann_lambda_a) */
+    hi = 1 / (1 + MCW_FN(mcw__beckmann_lambda_a)(a));
+    g = a >= 1 ? hi : lo;
     return sigma > 0 ? g : (wz == wz ? MCW_R(1.0) : wz);
+#else
+    (void)hi;
+    (void)g;
+    return lo;
+#endif
 }
 
 #ifndef MCW__CONST_FN
@@ -434,4 +460,5 @@ static inline MCW_T MCW_FN(mcw_beckmann_visible_reflect_pdf)(MCW_VEC3 wo, MCW_VE
 #undef MCW__BK_CF_TERMS
 #undef MCW__BK_X_LIMIT
 #undef MCW__BK_ERFC
+#undef MCW__BK_BRANCH_FREE
 #undef MCW__BK_MAX_ITER
