@@ -21,35 +21,86 @@ static inline int MCW_FN(mcw__param_exponent)(MCW_T in, MCW_T *out) {
     return !(in >= 0 && isfinite(in));
 }
 
-/* The lobe about +z, given t = 1 - cos(theta) and the azimuth sample. */
-static inline MCW_VEC3 MCW_FN(mcw__lobe_dir)(MCW_T t, MCW_T uy) {
-    return MCW_FN(mcw__polar_dir)(MCW_FN(mcw__sin_from_t)(t), 1 - t, uy);
+/* The lobe about +z, given t = 1 - cos(theta) in the working precision (double) and the
+ * azimuth sample: sin^2 = t (2 - t) and cos = 1 - t each rounded once to the precision
+ * (float64: the operations of mcw__sin_from_t and 1 - t). */
+static inline MCW_VEC3 MCW_FN(mcw__lobe_dir)(double t, MCW_T uy) {
+    MCW_T s2 = (MCW_T)(t * (2 - t));
+    return MCW_FN(mcw__polar_dir)(MCW_SQRT(s2 > 0 ? s2 : MCW_R(0.0)), (MCW_T)(1 - t), uy);
 }
 
-/* 1 - cos(theta) of the sample u.x for exponent n. */
-static inline MCW_T MCW_FN(mcw__phong_t)(MCW_T ux, MCW_T exponent) {
-    MCW_T t = -MCW_EXPM1(MCW_LOG1P(-MCW_FN(mcw__clamp_open)(ux)) / (exponent + 1));
-    return exponent >= 0 ? t : MCW_NAN;
+/* The exponent for the arithmetic below, in double: NaN where it is invalid (negative or
+ * NaN), so that the invalid case propagates as NaN through the arithmetic instead of a
+ * select on every result (a select of the loop-invariant parameter, which is hoisted). */
+static inline double MCW_FN(mcw__phong_n)(MCW_T exponent) {
+    return exponent >= 0 ? (double)exponent : (double)NAN;
 }
 
-/* The density at a direction with cos(theta) = c > 0 and t = 1 - c.  log(cos) comes
- * from log1p(-t) near the axis (t computed without cancellation) and from log(c) away
- * from it, where c is accurate and t, rounded, may exceed 1 at the horizon.  The product
- * n log(cos), up to -37 in the tail, is taken exactly (hi + lo, Dekker) and the exp of
- * hi corrected by (1 + lo): its rounding would otherwise be amplified n log(cos)-fold. */
-static inline MCW_T MCW_FN(mcw__phong_density)(MCW_T t, MCW_T c, MCW_T exponent) {
-    MCW_T log_cos = t < MCW_R(0.5) ? MCW_LOG1P(-t) : MCW_LOG(c);
-    MCW_T hi = exponent * log_cos;
-    MCW_T lo = MCW_FN(mcw__prod_err)(exponent, log_cos, hi);
-    MCW_T p = (exponent + 1) * MCW_INV_2PI * (MCW_EXP(hi) * (1 + lo));
-    return exponent >= 0 ? p : MCW_NAN;
+/* 1 - cos(theta) of the sample u.x for exponent n: -expm1(log1p(-u.x) / (n + 1)), in the
+ * working precision (impl/vmath.inl: float32 computes in double and rounds once), with
+ * 1/(n + 1) taken once: a multiply per point, not a division.  float64 keeps the
+ * quotient's rounding to half an ulp with the rounding of 1/(n + 1), inv_lo, and the
+ * exact error of the product (Dekker); float32 needs neither. */
+static inline double MCW_FN(mcw__phong_t)(MCW_T ux, MCW_T exponent) {
+    double n1 = MCW_FN(mcw__phong_n)(exponent) + 1.0;
+    double inv = 1.0 / n1;
+    double l = MCW_FN(mcw__vm_log1p_w)(-(double)MCW_FN(mcw__clamp_open)(ux));
+    double y = l * inv;
+#if MCW_PREC == 64
+    double inv_lo = ((1.0 - n1 * inv) - mcw__prod_err_f64(n1, inv, n1 * inv)) / n1;
+    y = y + (mcw__prod_err_f64(l, inv, y) + l * inv_lo);
+#endif
+    return 0.0 - MCW_FN(mcw__vm_expm1_w)(y); /* 0 - : +0 at u.x = 0 */
+}
+
+/* 1 - cos(theta) in the working precision (double) for cos(theta) = w.z > 0, and about a
+ * unit axis a for cos(theta) = w.a > 0: the formulas of mcw__one_minus_z and
+ * mcw_one_minus_cos (the same operations, so float64 gets their bits), evaluated in double
+ * for float32, where the rounding of the float formula, amplified n t-fold in the
+ * density, was its largest error. */
+static inline double MCW_FN(mcw__phong_omz_w)(MCW_VEC3 w) {
+    double x = w.x, y = w.y, z = w.z;
+    return (x * x + y * y) / (1 + z);
+}
+static inline double MCW_FN(mcw__phong_omc_w)(MCW_VEC3 w, MCW_VEC3 a) {
+    double wx = w.x, wy = w.y, wz = w.z, ax = a.x, ay = a.y, az = a.z;
+    double c = wx * ax + wy * ay + wz * az;
+    double dx = wx - ax, dy = wy - ay, dz = wz - az;
+    double cx = dy * az - dz * ay, cy = dz * ax - dx * az, cz = dx * ay - dy * ax;
+    return (cx * cx + cy * cy + cz * cz) / (1 + c);
+}
+
+/* log(cos(theta)) in the working precision, from log1p(-t) near the axis (t computed
+ * without cancellation) and from log(c) away from it, where c is accurate and t, rounded,
+ * may exceed 1 at the horizon.  float32: one logarithm of the selected argument (-t or
+ * c - 1, exact in double or to 2^-53); float64: both, selected. */
+static inline double MCW_FN(mcw__phong_log_cos)(double t, MCW_T c) {
+#if MCW_PREC == 32
+    return mcw__vm_log1p_w_f32(t < 0.5 ? -t : (double)c - 1.0);
+#else
+    return t < 0.5 ? MCW_LOG1P(-t) : MCW_LOG(c);
+#endif
+}
+
+/* The density at a direction with cos(theta) = c > 0 and t = 1 - c.  The product
+ * n log(cos), up to -37 in the tail, is taken exactly (hi + lo; float64: Dekker, float32:
+ * in double, where its rounding is negligible) and the exp of hi corrected by (1 + lo):
+ * its rounding would otherwise be amplified n log(cos)-fold. */
+static inline MCW_T MCW_FN(mcw__phong_density)(double t, MCW_T c, MCW_T exponent) {
+    double n = MCW_FN(mcw__phong_n)(exponent);
+    double log_cos = MCW_FN(mcw__phong_log_cos)(t, c);
+    double hi = n * log_cos;
+    double lo = MCW_FN(mcw__vm_prod_err_w)(n, log_cos, hi);
+    return (MCW_T)(((n + 1.0) * 0.159154943091895335769) * (MCW_FN(mcw__vm_exp_w)(hi) * (1.0 + lo)));
 }
 
 /* u.x from t = 1 - cos(theta); t >= 1 (outside the lobe's hemisphere) clamps to 1 - ulp. */
-static inline MCW_T MCW_FN(mcw__phong_u)(MCW_T t, MCW_T exponent) {
-    MCW_T u = t < 1 ? MCW_FN(mcw__clamp_open)(-MCW_EXPM1((exponent + 1) * MCW_LOG1P(-t)))
-                    : MCW_ONE_MINUS_EPS;
-    return exponent >= 0 ? u : MCW_NAN;
+static inline MCW_T MCW_FN(mcw__phong_u)(double t, MCW_T exponent) {
+    double n1 = MCW_FN(mcw__phong_n)(exponent) + 1.0;
+    MCW_T rim = exponent >= 0 ? MCW_ONE_MINUS_EPS : MCW_NAN; /* invariant */
+    double y = n1 * MCW_FN(mcw__vm_log1p_w)(-t);
+    MCW_T u = (MCW_T)(0.0 - MCW_FN(mcw__vm_expm1_w)(y < -708.0 ? -708.0 : y)); /* e^-708 - 1 = -1 */
+    return t < 1 ? MCW_FN(mcw__clamp_open)(u) : rim;
 }
 
 /** Direction from the normalised Phong lobe cos^n about +z (density per unit solid
@@ -63,14 +114,15 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_phong_lobe)(MCW_VEC2 u, MCW_T expone
 /** Density of mcw_square_to_phong_lobe per unit solid angle: (n + 1)/(2 pi) cos^n(theta)
  *  for z > 0, 0 otherwise; 1 - cos(theta) from (x^2 + y^2)/(1 + z), exact near the axis. */
 static inline MCW_T MCW_FN(mcw_square_to_phong_lobe_pdf)(MCW_VEC3 w, MCW_T exponent) {
-    return w.z > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw__one_minus_z)(w), w.z, exponent)
+    return w.z > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw__phong_omz_w)(w), w.z, exponent)
                    : MCW_R(0.0);
 }
 
 /** Inverse of mcw_square_to_phong_lobe, in [0, 1 - ulp]^2; seam at phi = 0.
  *  Directions on or below the horizon map to u.x = 1 - ulp. */
 static inline MCW_VEC2 MCW_FN(mcw_phong_lobe_to_square)(MCW_VEC3 w, MCW_T exponent) {
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__phong_u)(MCW_FN(mcw__one_minus_z)(w), exponent),
+    double t = w.z > 0 ? MCW_FN(mcw__phong_omz_w)(w) : 1.0; /* >= 1: the rim */
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__phong_u)(t, exponent),
                             MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
 }
 
@@ -84,8 +136,8 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_phong_lobe_axis)(MCW_VEC2 u, MCW_T e
     /* The rotation adds a few ulps of error to cos(theta) = w.axis; a sample at the rim
      * (local z ~ ulp, reachable for n < ~0.1) could land just below the horizon, where
      * the pdf is 0.  Keep local z >= 8 ulp so every sample has pdf > 0. */
-    MCW_T t = MCW_FN(mcw__phong_t)(u.x, exponent);
-    t = t > 1 - MCW_SUPPORT_SLACK ? 1 - MCW_SUPPORT_SLACK : t;
+    double t = MCW_FN(mcw__phong_t)(u.x, exponent), t_max = 1 - MCW_SUPPORT_SLACK;
+    t = t > t_max ? t_max : t;
     return MCW_FN(mcw_frame_to_world)(MCW_FN(mcw_frame_from_normal)(axis),
                                       MCW_FN(mcw__lobe_dir)(t, u.y));
 }
@@ -96,7 +148,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_phong_lobe_axis)(MCW_VEC2 u, MCW_T e
 static inline MCW_T MCW_FN(mcw_square_to_phong_lobe_axis_pdf)(MCW_VEC3 w, MCW_T exponent,
                                                               MCW_VEC3 axis) {
     MCW_T c = MCW_FN(mcw_dot)(w, axis);
-    return c > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw_one_minus_cos)(w, axis), c, exponent)
+    return c > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw__phong_omc_w)(w, axis), c, exponent)
                  : MCW_R(0.0);
 }
 
@@ -105,6 +157,7 @@ static inline MCW_T MCW_FN(mcw_square_to_phong_lobe_axis_pdf)(MCW_VEC3 w, MCW_T 
 static inline MCW_VEC2 MCW_FN(mcw_phong_lobe_axis_to_square)(MCW_VEC3 w, MCW_T exponent,
                                                              MCW_VEC3 axis) {
     MCW_VEC3 l = MCW_FN(mcw_frame_to_local)(MCW_FN(mcw_frame_from_normal)(axis), w);
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__phong_u)(MCW_FN(mcw_one_minus_cos)(w, axis), exponent),
+    double t = MCW_FN(mcw_dot)(w, axis) > 0 ? MCW_FN(mcw__phong_omc_w)(w, axis) : 1.0; /* rim */
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__phong_u)(t, exponent),
                             MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(l.y, l.x)));
 }

@@ -346,6 +346,66 @@ static inline MCW_T MCW_FN(mcw_atan2)(MCW_T y, MCW_T x) {
     return (MCW_T)res;
 }
 
+/* ---- Working-precision forms (added for the Phong kernels, issue 9 session 5) ----------
+ * log1p, expm1 and exp of a double argument with a double result (each with the argument
+ * range its comment states), for bodies that chain
+ * several of them and round once at the end.  float64: mcw_log1p, mcw_expm1, mcw_exp and
+ * mcw__prod_err themselves (the same bits).  float32: the float32 polynomials of the
+ * functions above evaluated in double (relative error below 2^-32 before any rounding,
+ * the bound of those functions before their final rounding to float), without that final
+ * rounding and without the special-value selects a chain inside a sampler does not need;
+ * a product of two such values needs no error term (_prod_err_w is 0): its rounding,
+ * 2^-53 relative, is far below float's.  A float32 body written with them computes in
+ * double and rounds once, which is both faster (one range reduction per function, no
+ * double -> float -> double round trips, no Dekker product) and more accurate. */
+#if MCW_PREC == 32
+/* log(1 + a) for a double a > -1 such that 1 + a is exact in double whenever it lies
+ * outside [sqrt(1/2), sqrt(2)) (true for a = -t and a = c - 1, t in [0, 1), c in (0, 1]
+ * floats); NaN propagates.  The kernel of mcw_log1p_f32, f = a itself for k = 0. */
+static inline double mcw__vm_log1p_w_f32(double a) {
+    double m, v = 1.0 + a;
+    double kd = mcw__vm_split(v, &m) + (a - a); /* a - a: NaN for NaN a, else 0 */
+    /* f = m - 1 plus the rounding of 1 + a, a - (v - 1) (exact; 0 unless k = 0, where
+     * m = v and the sum is a itself): no select, so the kernel is evaluated once */
+    double f = (m - 1.0) + (a - (v - 1.0));
+    return mcw__vm_log_kernel_f32(kd, f, kd * MCW__VM_LN2_LO);
+}
+/* e^y = 2^k (1 + sh) in double for y in [-708, 709] (or NaN): the reduction of
+ * mcw__vm_exp_parts_f32 without its clamp, for callers that bound y themselves. */
+static inline double mcw__vm_exp_w_parts_f32(double y, double *s1) {
+    double kt = y * MCW__VM_INVLN2 + MCW__VM_SHIFT; /* SHIFT + k: k in the low bits */
+    double kd = kt - MCW__VM_SHIFT;
+    double r = (y - kd * MCW__VM_LN2_HI) - kd * MCW__VM_LN2_LO; /* the first difference exact */
+    *s1 = mcw__vm_from_bits(mcw__vm_bits(kt + 1023.0) << 52); /* 2^k */
+    return r + r * r * MCW__VM_EXP_Q(r);
+}
+/* e^y - 1 for a double y in [-708, 0] (or NaN), as mcw_expm1_f32 before its rounding
+ * (the sign of a zero is not kept). */
+static inline double mcw__vm_expm1_w_f32(double y) {
+    double s1, sh = mcw__vm_exp_w_parts_f32(y, &s1);
+    return sh * s1 + (s1 - 1.0);
+}
+/* e^y for a double y (or NaN): 0 below -104 (where e^y is below every float, as in
+ * mcw_exp_f32; the reduction is not used there), e^200 above 200 (inf once in float). */
+static inline double mcw__vm_exp_w_f32(double y) {
+    double s1, sh = mcw__vm_exp_w_parts_f32(y > 200.0 ? 200.0 : y, &s1);
+    return y < MCW__VM_EXP_XMIN ? 0.0 : (1.0 + sh) * s1;
+}
+static inline double mcw__vm_prod_err_w_f32(double a, double b, double p) {
+    (void)a;
+    (void)b;
+    (void)p;
+    return 0.0;
+}
+#else
+static inline double mcw__vm_log1p_w_f64(double a) { return mcw_log1p_f64(a); }
+static inline double mcw__vm_expm1_w_f64(double y) { return mcw_expm1_f64(y); }
+static inline double mcw__vm_exp_w_f64(double y) { return mcw_exp_f64(y); }
+static inline double mcw__vm_prod_err_w_f64(double a, double b, double p) {
+    return mcw__prod_err_f64(a, b, p);
+}
+#endif
+
 #undef MCW__VM_DD
 #undef MCW__VM_EXP_XMIN
 #undef MCW__VM_EXP_XMAX
