@@ -29,20 +29,13 @@ static inline MCW_VEC3 MCW_FN(mcw__lobe_dir)(double t, MCW_T uy) {
     return MCW_FN(mcw__polar_dir)(MCW_SQRT(s2 > 0 ? s2 : MCW_R(0.0)), (MCW_T)(1 - t), uy);
 }
 
-/* The exponent for the arithmetic below, in double: NaN where it is invalid (negative or
- * NaN), so that the invalid case propagates as NaN through the arithmetic instead of a
- * select on every result (a select of the loop-invariant parameter, which is hoisted). */
-static inline double MCW_FN(mcw__phong_n)(MCW_T exponent) {
-    return exponent >= 0 ? (double)exponent : (double)NAN;
-}
-
 /* 1 - cos(theta) of the sample u.x for exponent n: -expm1(log1p(-u.x) / (n + 1)), in the
  * working precision (impl/vmath.inl: float32 computes in double and rounds once), with
  * 1/(n + 1) taken once: a multiply per point, not a division.  float64 keeps the
  * quotient's rounding to half an ulp with the rounding of 1/(n + 1), inv_lo, and the
  * exact error of the product (Dekker); float32 needs neither. */
 static inline double MCW_FN(mcw__phong_t)(MCW_T ux, MCW_T exponent) {
-    double n1 = MCW_FN(mcw__phong_n)(exponent) + 1.0;
+    double n1 = (double)exponent + 1.0;
     double inv = 1.0 / n1;
     double l = MCW_FN(mcw__vm_log1p_w)(-(double)MCW_FN(mcw__clamp_open)(ux));
     double y = l * inv;
@@ -50,7 +43,8 @@ static inline double MCW_FN(mcw__phong_t)(MCW_T ux, MCW_T exponent) {
     double inv_lo = ((1.0 - n1 * inv) - mcw__prod_err_f64(n1, inv, n1 * inv)) / n1;
     y = y + (mcw__prod_err_f64(l, inv, y) + l * inv_lo);
 #endif
-    return 0.0 - MCW_FN(mcw__vm_expm1_w)(y); /* 0 - : +0 at u.x = 0 */
+    double t = 0.0 - MCW_FN(mcw__vm_expm1_w)(y); /* 0 - : +0 at u.x = 0 */
+    return exponent >= 0 ? t : (double)NAN;
 }
 
 /* 1 - cos(theta) in the working precision (double) for cos(theta) = w.z > 0, and about a
@@ -87,20 +81,21 @@ static inline double MCW_FN(mcw__phong_log_cos)(double t, MCW_T c) {
  * in double, where its rounding is negligible) and the exp of hi corrected by (1 + lo):
  * its rounding would otherwise be amplified n log(cos)-fold. */
 static inline MCW_T MCW_FN(mcw__phong_density)(double t, MCW_T c, MCW_T exponent) {
-    double n = MCW_FN(mcw__phong_n)(exponent);
+    double n = (double)exponent;
     double log_cos = MCW_FN(mcw__phong_log_cos)(t, c);
     double hi = n * log_cos;
     double lo = MCW_FN(mcw__vm_prod_err_w)(n, log_cos, hi);
-    return (MCW_T)(((n + 1.0) * 0.159154943091895335769) * (MCW_FN(mcw__vm_exp_w)(hi) * (1.0 + lo)));
+    MCW_T p = (MCW_T)(((n + 1.0) * 0.159154943091895335769) * (MCW_FN(mcw__vm_exp_w)(hi) * (1.0 + lo)));
+    return exponent >= 0 ? p : MCW_NAN;
 }
 
 /* u.x from t = 1 - cos(theta); t >= 1 (outside the lobe's hemisphere) clamps to 1 - ulp. */
 static inline MCW_T MCW_FN(mcw__phong_u)(double t, MCW_T exponent) {
-    double n1 = MCW_FN(mcw__phong_n)(exponent) + 1.0;
-    MCW_T rim = exponent >= 0 ? MCW_ONE_MINUS_EPS : MCW_NAN; /* invariant */
+    double n1 = (double)exponent + 1.0;
     double y = n1 * MCW_FN(mcw__vm_log1p_w)(-t);
     MCW_T u = (MCW_T)(0.0 - MCW_FN(mcw__vm_expm1_w)(y < -708.0 ? -708.0 : y)); /* e^-708 - 1 = -1 */
-    return t < 1 ? MCW_FN(mcw__clamp_open)(u) : rim;
+    u = t < 1 ? MCW_FN(mcw__clamp_open)(u) : MCW_ONE_MINUS_EPS;
+    return exponent >= 0 ? u : MCW_NAN;
 }
 
 /** Direction from the normalised Phong lobe cos^n about +z (density per unit solid
