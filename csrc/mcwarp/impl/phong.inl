@@ -30,18 +30,17 @@ static inline MCW_VEC3 MCW_FN(mcw__lobe_dir)(double t, MCW_T uy) {
 }
 
 /* 1 - cos(theta) of the sample u.x for exponent n: -expm1(log1p(-u.x) / (n + 1)), in the
- * working precision (impl/vmath.inl: float32 computes in double and rounds once), with
- * 1/(n + 1) taken once: a multiply per point, not a division.  float64 keeps the
- * quotient's rounding to half an ulp with the rounding of 1/(n + 1), inv_lo, and the
- * exact error of the product (Dekker); float32 needs neither. */
+ * working precision (impl/vmath.inl: float32 computes in double and rounds once).
+ * float32 multiplies by 1/(n + 1), taken once (its rounding, 2^-53, is far below float's);
+ * float64 divides (correctly rounded; a product by 1/(n + 1) corrected by Dekker's exact
+ * error gave the same bits and was 5 % slower). */
 static inline double MCW_FN(mcw__phong_t)(MCW_T ux, MCW_T exponent) {
     double n1 = (double)exponent + 1.0;
-    double inv = 1.0 / n1;
     double l = MCW_FN(mcw__vm_log1p_w)(-(double)MCW_FN(mcw__clamp_open)(ux));
-    double y = l * inv;
-#if MCW_PREC == 64
-    double inv_lo = ((1.0 - n1 * inv) - mcw__prod_err_f64(n1, inv, n1 * inv)) / n1;
-    y = y + (mcw__prod_err_f64(l, inv, y) + l * inv_lo);
+#if MCW_PREC == 32
+    double y = l * (1.0 / n1);
+#else
+    double y = l / n1;
 #endif
     double t = 0.0 - MCW_FN(mcw__vm_expm1_w)(y); /* 0 - : +0 at u.x = 0 */
     return exponent >= 0 ? t : (double)NAN;
