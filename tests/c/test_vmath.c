@@ -669,6 +669,35 @@ static void test_bits(void) {
     BITS2_64(atan2_f64);
 }
 
+/* The float32 working-precision forms (double in, double out, no final rounding; used by
+ * the Phong bodies): relative error against long double below 2^-32, on random arguments
+ * of the ranges their comments state (log1p_w: a = -t and a = c - 1 for floats t in
+ * [0, 1), c in (0, 1]; expm1_w: y in [-708, 0]; exp_w: y in [-104, 0], and 0 below). */
+static void test_working32(void) {
+    double worst[3] = {0, 0, 0};
+    char what[160];
+    for (long i = 0; i < 2000000L; ++i) {
+        float t = (float)rnd_logu(-149.0, 0.0), c = (float)rnd_logu(-149.0, 0.0);
+        double a = (i & 1) ? -(double)(t < 1.0f ? t : 0.5f) : (double)(c <= 1.0f ? c : 1.0f) - 1.0;
+        double y1 = -rnd_logu(-60.0, log2(708.0)), y2 = -rnd_logu(-60.0, log2(104.0));
+        long double r0 = log1pl((long double)a), r1 = expm1l((long double)y1), r2 = expl((long double)y2);
+        double e0 = a == 0.0 ? 0.0 : (double)fabsl((mcw__vm_log1p_w_f32(a) - r0) / r0);
+        double e1 = (double)fabsl((mcw__vm_expm1_w_f32(y1) - r1) / r1);
+        double e2 = (double)fabsl((mcw__vm_exp_w_f32(y2) - r2) / r2);
+        if (e0 > worst[0]) worst[0] = e0;
+        if (e1 > worst[1]) worst[1] = e1;
+        if (e2 > worst[2]) worst[2] = e2;
+    }
+    printf("  working f32: log1p_w %.3g, expm1_w %.3g, exp_w %.3g (x 2^-32, relative)\n",
+           worst[0] * 0x1p32, worst[1] * 0x1p32, worst[2] * 0x1p32);
+    snprintf(what, sizeof what, "max relative errors %.3g %.3g %.3g > 2^-32", worst[0], worst[1], worst[2]);
+    check(worst[0] < 0x1p-32 && worst[1] < 0x1p-32 && worst[2] < 0x1p-32, what, "working f32");
+    check(mcw__vm_exp_w_f32(-104.5) == 0.0 && mcw__vm_expm1_w_f32(-708.0) == -1.0 &&
+          mcw__vm_log1p_w_f32(0.0) == 0.0 && isnan(mcw__vm_log1p_w_f32(NAN)) &&
+          isnan(mcw__vm_expm1_w_f32(NAN)) && isnan(mcw__vm_exp_w_f32(NAN)),
+          "edges: exp_w(-104.5) = 0, expm1_w(-708) = -1, log1p_w(0) = 0, NaN -> NaN", "working f32");
+}
+
 int main(int argc, char **argv) {
     int full = 0;
     for (int i = 1; i < argc; ++i) {
@@ -680,6 +709,7 @@ int main(int argc, char **argv) {
     test_bits();
     sweeps32(full);
     sweep_atan2_32();
+    test_working32();
     tests64();
     printf("test_vmath: %d passed, %d failed (%.1f s)\n", passed, failed, seconds(t0));
     return failed != 0;
