@@ -577,11 +577,20 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
             "                        _q = None; _k = None",
             "                if _q is not None:",
             f"                    if _q.shape == {p.shape!r} and _q.dtype.kind in 'iuf':",
-            # another real dtype (a float64 axis with float32 points): converted, as the
-            # slow path converts it; a non-contiguous view makes from_buffer refuse
-            "                        if _q.dtype is not _dt:",
-            "                            _q = _q.astype(_dt)",
-            f"                        _v{i} = _fb(_ct, _q)",
+            "                        if _q.dtype is _dt:",
+            f"                            _v{i} = _fb(_ct, _q)",
+            "                        else:",
+            # another real dtype (a float64 axis with float32 points): converted as the
+            # slow path converts it, the conversion remembered by content (dtype and
+            # bytes: a later change of the array is a new key)
+            "                            _ck = (_q.dtype, _q.tobytes())",
+            f"                            _e = _cs[{i}].get(_ck)",
+            "                            if _e is None:",
+            "                                _c = _q.astype(_dt)",
+            f"                                _e = _cs[{i}][_ck] = (_fb(_ct, _c), _c)",
+            f"                                if len(_cs[{i}]) > 64:",
+            f"                                    _cs[{i}].clear()",
+            f"                            _v{i} = _e[0]",
             f"                        if type({p.name}) is tuple and _frozen({p.name}):",
             f"                            _remember(_cs[{i}], {p.name}, _v{i}, _q)",
             "                    else:",
