@@ -5,7 +5,7 @@ Each registry warp (forward map, pdf, inverse) and each function that is not a w
 at every level this CPU supports on the same inputs -- random points, the edges of the
 square (0, 1, 1 - ulp, 1/2), directions at the poles and on the horizon -- and the outputs
 are compared byte for byte, NaN patterns included, along with the status (the error
-raised or not).  The inputs cross several kernel blocks (MCW__BLOCK = 256 points) and end
+raised or not).  The inputs cross several kernel blocks (MCW__BLOCK = 128 points) and end
 in a partial one; a second test takes outputs large enough for the streaming stores.
 """
 import os
@@ -19,7 +19,7 @@ import mcwarp
 from cases import CASES, DEFAULTS, DTYPES, PARAM_VALUES
 
 LEVELS = mcwarp.isa_levels()
-N = 3 * 256 + 37
+N = 6 * 128 + 37
 
 
 @pytest.fixture(autouse=True)

@@ -224,7 +224,7 @@ def test_threads_give_the_same_bits_as_one_thread(entry):
     name, fn, dim, params, kind, case = entry
     with _core._chunking(min_chunk=1, auto_min=4, auto_seconds=0.0):
         for dtype in DTYPES:
-            for lead in [(1000,), (37,), (2,), (1,), (0,), (3, 5)]:  # chunks across blocks of 256
+            for lead in [(1000,), (37,), (2,), (1,), (0,), (3, 5)]:  # chunks across blocks of 128
                 x = _points(entry, lead, dtype, seed=3)
                 ref = fn(x, *params, threads=1)
                 assert np.all(np.isfinite(ref))

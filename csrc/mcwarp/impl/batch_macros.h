@@ -74,8 +74,12 @@
  * (MCW__ISA_VARIANTS: portable, and AVX2 / AVX-512 on x86-64 with GCC or Clang); the
  * level is chosen once per process (mcw_isa_get) and every level returns the same bits,
  * since the bodies are IEEE operations without contraction, identical lane by lane. */
+/* 128 points a block: with 256, a block's output left as one burst of non-temporal stores
+ * (3 KiB for (n, 3) floats) that filled the write-combining buffers and stalled the
+ * computation of the next block; at 128 the stores drain while it runs (f32 cosine map at
+ * N = 1e7: 1.82 -> 1.51 ns, uniform hemisphere 1.60 -> 1.31; in cache a little faster too). */
 #ifndef MCW__BLOCK
-#define MCW__BLOCK 256
+#define MCW__BLOCK 128
 #endif
 /* The bad-input flag of a block is an integer as wide as MCW_T, so that its OR reduction
  * vectorises alongside the body (a 32-bit flag beside 64-bit lanes does not, on SSE2). */
