@@ -40,6 +40,16 @@ static inline MCW_T MCW_FN(mcw__from_bits)(MCW__UINT u) {
     return v.f;
 }
 
+/* c ? a : b, chosen with a mask on the bits: exactly the same value (NaNs and -0.0
+ * included), but branch-free in a scalar build.  A plain select of data-dependent c
+ * vectorises in a batch kernel, yet a scalar -O2 build (a renderer's loop over an inline
+ * function) compiles it into a branch that random samples mispredict half the time.
+ * This form still vectorises (a compare, an and/andnot/or).  c: 0 or 1 (a comparison). */
+static inline MCW_T MCW_FN(mcw__select)(int c, MCW_T a, MCW_T b) {
+    MCW__UINT m = (MCW__UINT)0 - (MCW__UINT)c;
+    return MCW_FN(mcw__from_bits)((MCW_FN(mcw__bits)(a) & m) | (MCW_FN(mcw__bits)(b) & ~m));
+}
+
 /* Clamp to [0, 1 - ulp]: the half-open unit interval every inverse returns and every
  * forward map works in.  NaN passes through (both comparisons are false), so bad input
  * stays visible instead of turning into a plausible number. */
@@ -50,6 +60,19 @@ static inline MCW_T MCW_FN(mcw__clamp_open)(MCW_T u) {
 /* Clamp to [0, 1]; NaN passes through. */
 static inline MCW_T MCW_FN(mcw__clamp01)(MCW_T u) {
     return u < 0 ? MCW_R(0.0) : (u > 1 ? MCW_R(1.0) : u);
+}
+
+/* The same clamps (to [0, 1], to [0, 1 - ulp]) with mask selects (mcw__select):
+ * bit-identical, branch-free in a scalar build.  For maps whose clamped coordinates then
+ * feed a data-dependent select: there GCC threads the clamp's branches into that select's
+ * comparison, a compare that (without -fno-trapping-math, as a renderer builds) it can
+ * then neither if-convert nor vectorise. */
+static inline MCW_T MCW_FN(mcw__clamp01_masked)(MCW_T u) {
+    return MCW_FN(mcw__select)(u < 0, MCW_R(0.0), MCW_FN(mcw__select)(u > 1, MCW_R(1.0), u));
+}
+static inline MCW_T MCW_FN(mcw__clamp_open_masked)(MCW_T u) {
+    return MCW_FN(mcw__select)(u < 0, MCW_R(0.0),
+                               MCW_FN(mcw__select)(u > MCW_ONE_MINUS_EPS, MCW_ONE_MINUS_EPS, u));
 }
 
 /* An azimuth from atan2 (in [-pi, pi]) as a coordinate in [0, 1 - ulp]. */

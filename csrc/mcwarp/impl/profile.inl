@@ -88,11 +88,13 @@ static inline MCW_T MCW_FN(mcw__half_norm2)(MCW_VEC2 p, MCW_T *lo) {
  * written x = (1 - 2m) / (1 + sqrt(2m)), which is accurate near 0 (u ~ 1/2) and near
  * +-1 (u ~ 0, 1); |x| <= 1 - ulp so that the pdf 1 - |x| > 0. */
 static inline MCW_T MCW_FN(mcw__tent1)(MCW_T u) {
-    MCW_T v = MCW_FN(mcw__clamp_open)(u);
-    MCW_T m2 = 2 * (v < MCW_R(0.5) ? v : 1 - v);
+    /* mask selects: plain ones of the random v < 1/2 are mispredicted branches at -O2 */
+    MCW_T v = MCW_FN(mcw__clamp_open_masked)(u);
+    int lower = v < MCW_R(0.5);
+    MCW_T m2 = 2 * MCW_FN(mcw__select)(lower, v, 1 - v);
     MCW_T a = (1 - m2) / (1 + MCW_SQRT(m2));
     a = a > MCW_ONE_MINUS_EPS ? MCW_ONE_MINUS_EPS : a;
-    return v < MCW_R(0.5) ? -a : a;
+    return MCW_FN(mcw__select)(lower, -a, a);
 }
 
 /* The tent's density 1 - |x| on [-1, 1], else 0. */
@@ -316,7 +318,9 @@ static inline int MCW_FN(mcw__param_x_max)(MCW_T in, MCW_T *out) {
 
 /* rate itself if (rate, x_max) are valid, else NaN (so every function gives NaN). */
 static inline MCW_T MCW_FN(mcw__exp_rate)(MCW_T rate, MCW_T x_max) {
-    return rate > 0 && rate < (MCW_T)HUGE_VAL && x_max > 0 ? rate : MCW_NAN;
+    /* a mask select: at -O2 a plain one is branches in the loop, which keep the
+     * invariant r * x_max (and the const calls on it) from being hoisted */
+    return MCW_FN(mcw__select)((rate > 0) & (rate < (MCW_T)HUGE_VAL) & (x_max > 0), rate, MCW_NAN);
 }
 
 /* e^(-a) and e^(-a) - 1, the truncation terms of the exponential profile: separate
@@ -357,7 +361,7 @@ static inline MCW_T MCW_FN(mcw_interval_to_exponential)(MCW_T u, MCW_T rate, MCW
     MCW_T ve = v * MCW_FN(mcw__expm1_neg_call)(a);
     /* both logarithms are evaluated and one selected (no branch: the batch loop vectorises) */
     MCW_T l1 = MCW_LOG1P(ve), l2 = MCW_LOG((1 - v) + v * MCW_FN(mcw__exp_neg_call)(a));
-    MCW_T l = ve > MCW_R(-0.5) ? l1 : l2;
+    MCW_T l = MCW_FN(mcw__select)(ve > MCW_R(-0.5), l1, l2);
     MCW_T x = MCW_R(0.0) - l / r;
     return x > x_max ? x_max : x;
 }

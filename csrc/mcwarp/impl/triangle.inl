@@ -189,15 +189,17 @@ static inline MCW_T MCW_FN(mcw__triple_acc)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p
  *  keep full relative precision.  u is clamped to [0, 1] (u = 1 gives a point on the
  *  edge b0 + b1 = 1, inside the closed triangle); NaN propagates. */
 static inline MCW_VEC2 MCW_FN(mcw_square_to_uniform_triangle)(MCW_VEC2 u) {
-    MCW_T u0 = MCW_FN(mcw__clamp01)(u.x), u1 = MCW_FN(mcw__clamp01)(u.y);
+    MCW_T u0 = MCW_FN(mcw__clamp01_masked)(u.x), u1 = MCW_FN(mcw__clamp01_masked)(u.y);
     MCW_T h0 = MCW_R(0.5) * u0, h1 = MCW_R(0.5) * u1;
     int lower = u0 < u1;
-    return MCW_FN(mcw_make_vec2)(lower ? h0 : u0 - h1, lower ? u1 - h0 : h1);
+    /* mask selects: a plain select of the random u0 < u1 is a mispredicted branch at -O2 */
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__select)(lower, h0, u0 - h1),
+                                 MCW_FN(mcw__select)(lower, u1 - h0, h1));
 }
 
 /* b2 = 1 - b0 - b1 of the sample u, exactly: 1 - max(u0, u1). */
 static inline MCW_T MCW_FN(mcw__triangle_b2)(MCW_VEC2 u) {
-    MCW_T u0 = MCW_FN(mcw__clamp01)(u.x), u1 = MCW_FN(mcw__clamp01)(u.y);
+    MCW_T u0 = MCW_FN(mcw__clamp01_masked)(u.x), u1 = MCW_FN(mcw__clamp01_masked)(u.y);
     return 1 - (u0 < u1 ? u1 : u0);
 }
 

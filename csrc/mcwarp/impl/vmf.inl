@@ -36,13 +36,34 @@
  * it.  mcwarp's vectorisable MCW_EXP / MCW_EXPM1 are for per-point arguments: on an
  * invariant one GCC 12 keeps their range checks in the loop as selects on an invariant
  * condition, which it cannot vectorise (the whole kernel then stays scalar). */
-#if MCW_PREC == 32
-#define MCW__VMF_EXPK expf
-#define MCW__VMF_EXPM1K expm1f
+/* Called through separate functions that GCC and Clang do not inline but know to be
+ * const (as in profile.inl): a renderer's loop built without -fno-math-errno cannot hoist
+ * a libm call (it may set errno), so the three calls per point stayed in its loop. */
+#ifndef MCW__CONST_FN
+#if defined(__GNUC__) || defined(__clang__)
+#define MCW__CONST_FN static __attribute__((const, noinline, unused))
 #else
-#define MCW__VMF_EXPK exp
-#define MCW__VMF_EXPM1K expm1
+#define MCW__CONST_FN static inline
 #endif
+#endif
+MCW__CONST_FN MCW_T MCW_FN(mcw__vmf_expk_call)(MCW_T a) {
+#if MCW_PREC == 32
+    return expf(a);
+#else
+    return exp(a);
+#endif
+}
+MCW__CONST_FN MCW_T MCW_FN(mcw__vmf_expm1k_call)(MCW_T a) {
+#if MCW_PREC == 32
+    return expm1f(a);
+#else
+    return expm1(a);
+#endif
+}
+#undef MCW__VMF_EXPK
+#undef MCW__VMF_EXPM1K
+#define MCW__VMF_EXPK MCW_FN(mcw__vmf_expk_call)
+#define MCW__VMF_EXPM1K MCW_FN(mcw__vmf_expm1k_call)
 
 /* Validate a concentration for the batch kernels: finite and >= 0. */
 static inline int MCW_FN(mcw__param_kappa)(MCW_T in, MCW_T *out) {
@@ -81,7 +102,16 @@ static inline MCW_T MCW_FN(mcw__vmf_r)(MCW_T k, MCW_T em) {
  * The validity check is a factor (1 or NaN) of the results and the kappa <= 40 test a
  * copysign, never a select of a per-point value on an invariant condition, which GCC 12
  * would not vectorise (nor an invariant select it can thread through the others). */
-static inline void MCW_FN(mcw__vmf_ts)(MCW_T u, MCW_T kappa, MCW_T *t_out, MCW_T *s_out) {
+#ifndef MCW__ALWAYS_INLINE
+#if defined(__GNUC__) || defined(__clang__)
+#define MCW__ALWAYS_INLINE static inline __attribute__((always_inline, unused))
+#else
+#define MCW__ALWAYS_INLINE static inline
+#endif
+#endif
+/* Always inlined: at -O2 a renderer's unit that uses several vMF functions kept it a
+ * call per point, whose functions of kappa (three libm calls) then ran per point. */
+MCW__ALWAYS_INLINE void MCW_FN(mcw__vmf_ts)(MCW_T u, MCW_T kappa, MCW_T *t_out, MCW_T *s_out) {
     MCW_T k = kappa, one = MCW_FN(mcw__vmf_ok)(kappa) ? MCW_R(1.0) : MCW_NAN;
     MCW_T e = MCW__VMF_EXPM1K(-2 * k), e2 = MCW__VMF_EXPK(-2 * k), ep = MCW__VMF_EXPM1K(2 * k);
     MCW_T rm = MCW_FN(mcw__vmf_r)(-k, e), rp = MCW_FN(mcw__vmf_r)(k, ep);
@@ -90,20 +120,21 @@ static inline void MCW_FN(mcw__vmf_ts)(MCW_T u, MCW_T kappa, MCW_T *t_out, MCW_T
     MCW_T v = MCW_FN(mcw__clamp_open)(u), w = 1 - v; /* w exact for v >= 1/2 */
     MCW_T x = v * e;
     int upper = v > vt; /* s from its form; else t */
-    MCW_T q = MCW_FN(mcw__log1p_ratio)(upper ? w * ep : x);
+    MCW_T q = MCW_FN(mcw__log1p_ratio)(MCW_FN(mcw__select)(upper, w * ep, x));
     MCW_T tf = x >= MCW_R(-0.5) ? 2 * v * q * rm : -MCW_LOG(w + v * e2) / k;
     MCW_T sf = 2 * w * q * rp;
-    *t_out = (upper ? 2 - sf : tf) * one;
-    *s_out = (upper ? sf : 2 - tf) * one;
+    /* per-point selects on masks (mcw__select): plain ones are mispredicted branches at -O2 */
+    *t_out = MCW_FN(mcw__select)(upper, 2 - sf, tf) * one;
+    *s_out = MCW_FN(mcw__select)(upper, sf, 2 - tf) * one;
 }
 
-/* The +z lobe direction of the sample u. */
-static inline MCW_VEC3 MCW_FN(mcw__vmf_local)(MCW_VEC2 u, MCW_T kappa) {
+/* The +z lobe direction of the sample u (always inlined, as mcw__vmf_ts). */
+MCW__ALWAYS_INLINE MCW_VEC3 MCW_FN(mcw__vmf_local)(MCW_VEC2 u, MCW_T kappa) {
     MCW_T t, s, s2;
     MCW_FN(mcw__vmf_ts)(u.x, kappa, &t, &s);
     s2 = t * s; /* >= 0; NaN for an invalid kappa passes */
     /* z from whichever of t, s is small (the other is in [1, 2]): full precision at both poles */
-    return MCW_FN(mcw__polar_dir)(MCW_SQRT(s2 < 0 ? MCW_R(0.0) : s2), t <= 1 ? 1 - t : s - 1, u.y);
+    return MCW_FN(mcw__polar_dir)(MCW_SQRT(s2 < 0 ? MCW_R(0.0) : s2), MCW_FN(mcw__select)(t <= 1, 1 - t, s - 1), u.y);
 }
 
 /* The density at t = 1 - cos(theta): exp(-kappa t) / (4 pi r(kappa)),
