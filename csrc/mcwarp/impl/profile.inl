@@ -318,8 +318,14 @@ static inline int MCW_FN(mcw__param_x_max)(MCW_T in, MCW_T *out) {
 
 /* rate itself if (rate, x_max) are valid, else NaN (so every function gives NaN). */
 static inline MCW_T MCW_FN(mcw__exp_rate)(MCW_T rate, MCW_T x_max) {
-    /* a mask select: at -O2 a plain one is branches in the loop, which keep the
-     * invariant r * x_max (and the const calls on it) from being hoisted */
+    return rate > 0 && rate < (MCW_T)HUGE_VAL && x_max > 0 ? rate : MCW_NAN;
+}
+
+/* The same with a mask select (mcw__select), for the functions whose invariant work is a
+ * const call on r * x_max: at -O2 the plain select is branches in a renderer's loop, which
+ * keep that call in the loop.  (The inverse keeps the plain one: inlining its expm1 of
+ * r * x_max, GCC 12 would then keep that expm1's selects in the batch loop.) */
+static inline MCW_T MCW_FN(mcw__exp_rate_masked)(MCW_T rate, MCW_T x_max) {
     return MCW_FN(mcw__select)((rate > 0) & (rate < (MCW_T)HUGE_VAL) & (x_max > 0), rate, MCW_NAN);
 }
 
@@ -355,7 +361,7 @@ MCW__CONST_FN MCW_T MCW_FN(mcw__expm1_neg_call)(MCW_T a) {
  *  x = 16.6 / rate (float32) or 36.7 / rate (float64).  x is clamped to x_max.  Valid:
  *  rate finite and > 0, x_max in (0, inf]; otherwise NaN. */
 static inline MCW_T MCW_FN(mcw_interval_to_exponential)(MCW_T u, MCW_T rate, MCW_T x_max) {
-    MCW_T r = MCW_FN(mcw__exp_rate)(rate, x_max);
+    MCW_T r = MCW_FN(mcw__exp_rate_masked)(rate, x_max);
     MCW_T v = MCW_FN(mcw__clamp_open)(u);
     MCW_T a = r * x_max;
     MCW_T ve = v * MCW_FN(mcw__expm1_neg_call)(a);
@@ -371,7 +377,7 @@ static inline MCW_T MCW_FN(mcw_interval_to_exponential)(MCW_T u, MCW_T rate, MCW
  *  so the relative error stays at a few ulps far into the tail.  NaN for parameters out
  *  of range. */
 static inline MCW_T MCW_FN(mcw_interval_to_exponential_pdf)(MCW_T x, MCW_T rate, MCW_T x_max) {
-    MCW_T r = MCW_FN(mcw__exp_rate)(rate, x_max);
+    MCW_T r = MCW_FN(mcw__exp_rate_masked)(rate, x_max);
     MCW_T h = r * x;
     MCW_T p = r * MCW_FN(mcw__exp_neg2)(h, MCW_FN(mcw__prod_err)(r, x, h)) /
               -MCW_FN(mcw__expm1_neg_call)(r * x_max);
