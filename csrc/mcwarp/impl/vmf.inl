@@ -36,34 +36,33 @@
  * it.  mcwarp's vectorisable MCW_EXP / MCW_EXPM1 are for per-point arguments: on an
  * invariant one GCC 12 keeps their range checks in the loop as selects on an invariant
  * condition, which it cannot vectorise (the whole kernel then stays scalar). */
-/* Called through separate functions that GCC and Clang do not inline but know to be
- * const (as in profile.inl): a renderer's loop built without -fno-math-errno cannot hoist
- * a libm call (it may set errno), so the three calls per point stayed in its loop. */
-#ifndef MCW__CONST_FN
-#if defined(__GNUC__) || defined(__clang__)
-#define MCW__CONST_FN static __attribute__((const, noinline, unused))
+#if MCW_PREC == 32
+#define MCW__VMF_EXPK expf
+#define MCW__VMF_EXPM1K expm1f
 #else
-#define MCW__CONST_FN static inline
+#define MCW__VMF_EXPK exp
+#define MCW__VMF_EXPM1K expm1
 #endif
+/* Without -fno-math-errno (a renderer's build: GCC then does not define
+ * __NO_MATH_ERRNO__) a loop cannot hoist a libm call, which may set errno, and the three
+ * calls ran per point: there they are called through separate functions that GCC and
+ * Clang do not inline but know to be const (as in profile.inl), the same libm results.
+ * The project's builds call libm directly (the batch kernels vectorise that way). */
+#if !defined(__NO_MATH_ERRNO__) && (defined(__GNUC__) || defined(__clang__))
+#ifndef MCW__CONST_FN
+#define MCW__CONST_FN static __attribute__((const, noinline, unused))
 #endif
 MCW__CONST_FN MCW_T MCW_FN(mcw__vmf_expk_call)(MCW_T a) {
-#if MCW_PREC == 32
-    return expf(a);
-#else
-    return exp(a);
-#endif
+    return MCW__VMF_EXPK(a);
 }
 MCW__CONST_FN MCW_T MCW_FN(mcw__vmf_expm1k_call)(MCW_T a) {
-#if MCW_PREC == 32
-    return expm1f(a);
-#else
-    return expm1(a);
-#endif
+    return MCW__VMF_EXPM1K(a);
 }
 #undef MCW__VMF_EXPK
 #undef MCW__VMF_EXPM1K
 #define MCW__VMF_EXPK MCW_FN(mcw__vmf_expk_call)
 #define MCW__VMF_EXPM1K MCW_FN(mcw__vmf_expm1k_call)
+#endif
 
 /* Validate a concentration for the batch kernels: finite and >= 0. */
 static inline int MCW_FN(mcw__param_kappa)(MCW_T in, MCW_T *out) {
@@ -134,7 +133,8 @@ MCW__ALWAYS_INLINE MCW_VEC3 MCW_FN(mcw__vmf_local)(MCW_VEC2 u, MCW_T kappa) {
     MCW_FN(mcw__vmf_ts)(u.x, kappa, &t, &s);
     s2 = t * s; /* >= 0; NaN for an invalid kappa passes */
     /* z from whichever of t, s is small (the other is in [1, 2]): full precision at both poles */
-    return MCW_FN(mcw__polar_dir)(MCW_SQRT(s2 < 0 ? MCW_R(0.0) : s2), MCW_FN(mcw__select)(t <= 1, 1 - t, s - 1), u.y);
+    return MCW_FN(mcw__polar_dir)(MCW_SQRT(s2 < 0 ? MCW_R(0.0) : s2),
+                                  MCW_FN(mcw__select)(t <= 1, 1 - t, s - 1), u.y);
 }
 
 /* The density at t = 1 - cos(theta): exp(-kappa t) / (4 pi r(kappa)),
