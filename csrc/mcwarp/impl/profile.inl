@@ -88,11 +88,13 @@ static inline MCW_T MCW_FN(mcw__half_norm2)(MCW_VEC2 p, MCW_T *lo) {
  * written x = (1 - 2m) / (1 + sqrt(2m)), which is accurate near 0 (u ~ 1/2) and near
  * +-1 (u ~ 0, 1); |x| <= 1 - ulp so that the pdf 1 - |x| > 0. */
 static inline MCW_T MCW_FN(mcw__tent1)(MCW_T u) {
-    MCW_T v = MCW_FN(mcw__clamp_open)(u);
-    MCW_T m2 = 2 * (v < MCW_R(0.5) ? v : 1 - v);
+    /* mask selects: plain ones of the random v < 1/2 are mispredicted branches at -O2 */
+    MCW_T v = MCW_FN(mcw__clamp_open_masked)(u);
+    int lower = v < MCW_R(0.5);
+    MCW_T m2 = 2 * MCW_FN(mcw__select)(lower, v, 1 - v);
     MCW_T a = (1 - m2) / (1 + MCW_SQRT(m2));
     a = a > MCW_ONE_MINUS_EPS ? MCW_ONE_MINUS_EPS : a;
-    return v < MCW_R(0.5) ? -a : a;
+    return MCW_FN(mcw__select)(lower, -a, a);
 }
 
 /* The tent's density 1 - |x| on [-1, 1], else 0. */
@@ -319,6 +321,14 @@ static inline MCW_T MCW_FN(mcw__exp_rate)(MCW_T rate, MCW_T x_max) {
     return rate > 0 && rate < (MCW_T)HUGE_VAL && x_max > 0 ? rate : MCW_NAN;
 }
 
+/* The same with a mask select (mcw__select), for the functions whose invariant work is a
+ * const call on r * x_max: at -O2 the plain select is branches in a renderer's loop, which
+ * keep that call in the loop.  (The inverse keeps the plain one: inlining its expm1 of
+ * r * x_max, GCC 12 would then keep that expm1's selects in the batch loop.) */
+static inline MCW_T MCW_FN(mcw__exp_rate_masked)(MCW_T rate, MCW_T x_max) {
+    return MCW_FN(mcw__select)((rate > 0) & (rate < (MCW_T)HUGE_VAL) & (x_max > 0), rate, MCW_NAN);
+}
+
 /* e^(-a) and e^(-a) - 1, the truncation terms of the exponential profile: separate
  * functions that GCC and Clang do not inline but know to be const (they read no memory),
  * so that a loop with an invariant a (a batch kernel) calls them once, before the loop.
@@ -351,13 +361,13 @@ MCW__CONST_FN MCW_T MCW_FN(mcw__expm1_neg_call)(MCW_T a) {
  *  x = 16.6 / rate (float32) or 36.7 / rate (float64).  x is clamped to x_max.  Valid:
  *  rate finite and > 0, x_max in (0, inf]; otherwise NaN. */
 static inline MCW_T MCW_FN(mcw_interval_to_exponential)(MCW_T u, MCW_T rate, MCW_T x_max) {
-    MCW_T r = MCW_FN(mcw__exp_rate)(rate, x_max);
+    MCW_T r = MCW_FN(mcw__exp_rate_masked)(rate, x_max);
     MCW_T v = MCW_FN(mcw__clamp_open)(u);
     MCW_T a = r * x_max;
     MCW_T ve = v * MCW_FN(mcw__expm1_neg_call)(a);
     /* both logarithms are evaluated and one selected (no branch: the batch loop vectorises) */
     MCW_T l1 = MCW_LOG1P(ve), l2 = MCW_LOG((1 - v) + v * MCW_FN(mcw__exp_neg_call)(a));
-    MCW_T l = ve > MCW_R(-0.5) ? l1 : l2;
+    MCW_T l = MCW_FN(mcw__select)(ve > MCW_R(-0.5), l1, l2);
     MCW_T x = MCW_R(0.0) - l / r;
     return x > x_max ? x_max : x;
 }
@@ -367,7 +377,7 @@ static inline MCW_T MCW_FN(mcw_interval_to_exponential)(MCW_T u, MCW_T rate, MCW
  *  so the relative error stays at a few ulps far into the tail.  NaN for parameters out
  *  of range. */
 static inline MCW_T MCW_FN(mcw_interval_to_exponential_pdf)(MCW_T x, MCW_T rate, MCW_T x_max) {
-    MCW_T r = MCW_FN(mcw__exp_rate)(rate, x_max);
+    MCW_T r = MCW_FN(mcw__exp_rate_masked)(rate, x_max);
     MCW_T h = r * x;
     MCW_T p = r * MCW_FN(mcw__exp_neg2)(h, MCW_FN(mcw__prod_err)(r, x, h)) /
               -MCW_FN(mcw__expm1_neg_call)(r * x_max);
