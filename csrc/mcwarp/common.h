@@ -31,6 +31,19 @@ MCW__DEFINE_TYPES(float, f32)
 MCW__DEFINE_TYPES(double, f64)
 #undef MCW__DEFINE_TYPES
 
+/* Two function attributes of the bodies, GCC and Clang only (plain static inline
+ * elsewhere): MCW__CONST_FN, a function the compiler does not inline but knows to be
+ * const (it reads no memory), so that a loop with invariant arguments (a batch kernel, or
+ * a renderer's loop at -O2) calls it once, before the loop; MCW__ALWAYS_INLINE, a helper
+ * that must not stay a call per point at -O2. */
+#if defined(__GNUC__) || defined(__clang__)
+#define MCW__CONST_FN static __attribute__((const, noinline, unused))
+#define MCW__ALWAYS_INLINE static inline __attribute__((always_inline, unused))
+#else
+#define MCW__CONST_FN static inline
+#define MCW__ALWAYS_INLINE static inline
+#endif
+
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
 #include "mcwarp/impl/common.inl"

@@ -183,13 +183,6 @@ static inline MCW_T MCW_FN(mcw_beckmann_g1)(MCW_VEC3 w, MCW_VEC2 alpha) {
 #endif
 }
 
-#ifndef MCW__CONST_FN
-#if defined(__GNUC__) || defined(__clang__)
-#define MCW__CONST_FN static __attribute__((const, noinline, unused))
-#else
-#define MCW__CONST_FN static inline
-#endif
-#endif
 /* Lambda(wi) as a call that GCC and Clang do not inline but know to be const, so that a
  * loop with an invariant wi (the batch G2) evaluates it once, before the loop (inlined,
  * its selects on invariant values stay in the loop and keep it scalar; see

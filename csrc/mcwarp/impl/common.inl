@@ -137,17 +137,15 @@ static inline void MCW_FN(mcw_sincos_turns)(MCW_T u, MCW_T *sin_out, MCW_T *cos_
     int32_t q = (int32_t)(4 * finite_u + (u >= 0 ? MCW_R(0.5) : MCW_R(-0.5)));
     MCW_T r = u - (MCW_T)q * MCW_R(0.25);
     MCW_T sn, cs;
-    MCW__UINT sb, cb, swap, a, b;
+    MCW__UINT a, b;
     MCW_FN(mcw__sincos_small)(r, &sn, &cs);
     /* angle = 2 pi r + q pi/2, quadrant q & 3 (two's complement keeps it right for q < 0):
      * odd quadrants swap sin and cos; sin is negative in quadrants 2, 3, cos in 1, 2.
-     * Done on the bits (a mask and a sign flip, exactly -x), not with selects, which a
-     * scalar build compiles into branches that random angles mispredict half the time. */
-    sb = MCW_FN(mcw__bits)(sn);
-    cb = MCW_FN(mcw__bits)(cs);
-    swap = (MCW__UINT)0 - (MCW__UINT)(q & 1);
-    a = (cb & swap) | (sb & ~swap);
-    b = (sb & swap) | (cb & ~swap);
+     * Done on the bits (mcw__select and a sign flip, exactly -x), not with plain selects,
+     * which a scalar build compiles into branches that random angles mispredict half the
+     * time. */
+    a = MCW_FN(mcw__bits)(MCW_FN(mcw__select)(q & 1, cs, sn));
+    b = MCW_FN(mcw__bits)(MCW_FN(mcw__select)(q & 1, sn, cs));
     *sin_out = MCW_FN(mcw__from_bits)(a ^ ((MCW__UINT)(q & 2) << (MCW_PREC - 2)));
     *cos_out = MCW_FN(mcw__from_bits)(b ^ ((MCW__UINT)((q + 1) & 2) << (MCW_PREC - 2)));
 }

@@ -317,8 +317,11 @@ static inline int MCW_FN(mcw__param_x_max)(MCW_T in, MCW_T *out) {
 }
 
 /* rate itself if (rate, x_max) are valid, else NaN (so every function gives NaN). */
+static inline int MCW_FN(mcw__exp_valid)(MCW_T rate, MCW_T x_max) {
+    return (rate > 0) & (rate < (MCW_T)HUGE_VAL) & (x_max > 0);
+}
 static inline MCW_T MCW_FN(mcw__exp_rate)(MCW_T rate, MCW_T x_max) {
-    return rate > 0 && rate < (MCW_T)HUGE_VAL && x_max > 0 ? rate : MCW_NAN;
+    return MCW_FN(mcw__exp_valid)(rate, x_max) ? rate : MCW_NAN;
 }
 
 /* The same with a mask select (mcw__select), for the functions whose invariant work is a
@@ -326,7 +329,7 @@ static inline MCW_T MCW_FN(mcw__exp_rate)(MCW_T rate, MCW_T x_max) {
  * keep that call in the loop.  (The inverse keeps the plain one: inlining its expm1 of
  * r * x_max, GCC 12 would then keep that expm1's selects in the batch loop.) */
 static inline MCW_T MCW_FN(mcw__exp_rate_masked)(MCW_T rate, MCW_T x_max) {
-    return MCW_FN(mcw__select)((rate > 0) & (rate < (MCW_T)HUGE_VAL) & (x_max > 0), rate, MCW_NAN);
+    return MCW_FN(mcw__select)(MCW_FN(mcw__exp_valid)(rate, x_max), rate, MCW_NAN);
 }
 
 /* e^(-a) and e^(-a) - 1, the truncation terms of the exponential profile: separate
@@ -335,13 +338,6 @@ static inline MCW_T MCW_FN(mcw__exp_rate_masked)(MCW_T rate, MCW_T x_max) {
  * Inlined, the branch-free exp and expm1 of an invariant argument were threaded into
  * invariant branches that stayed in the loop and kept it scalar.  Other compilers: plain
  * static inline functions. */
-#ifndef MCW__CONST_FN
-#if defined(__GNUC__) || defined(__clang__)
-#define MCW__CONST_FN static __attribute__((const, noinline, unused))
-#else
-#define MCW__CONST_FN static inline
-#endif
-#endif
 MCW__CONST_FN MCW_T MCW_FN(mcw__exp_neg_call)(MCW_T a) {
     return MCW_EXP(-a);
 }

@@ -49,9 +49,6 @@
  * Clang do not inline but know to be const (as in profile.inl), the same libm results.
  * The project's builds call libm directly (the batch kernels vectorise that way). */
 #if !defined(__NO_MATH_ERRNO__) && (defined(__GNUC__) || defined(__clang__))
-#ifndef MCW__CONST_FN
-#define MCW__CONST_FN static __attribute__((const, noinline, unused))
-#endif
 MCW__CONST_FN MCW_T MCW_FN(mcw__vmf_expk_call)(MCW_T a) {
     return MCW__VMF_EXPK(a);
 }
@@ -101,13 +98,6 @@ static inline MCW_T MCW_FN(mcw__vmf_r)(MCW_T k, MCW_T em) {
  * The validity check is a factor (1 or NaN) of the results and the kappa <= 40 test a
  * copysign, never a select of a per-point value on an invariant condition, which GCC 12
  * would not vectorise (nor an invariant select it can thread through the others). */
-#ifndef MCW__ALWAYS_INLINE
-#if defined(__GNUC__) || defined(__clang__)
-#define MCW__ALWAYS_INLINE static inline __attribute__((always_inline, unused))
-#else
-#define MCW__ALWAYS_INLINE static inline
-#endif
-#endif
 /* Always inlined: at -O2 a renderer's unit that uses several vMF functions kept it a
  * call per point, whose functions of kappa (three libm calls) then ran per point. */
 MCW__ALWAYS_INLINE void MCW_FN(mcw__vmf_ts)(MCW_T u, MCW_T kappa, MCW_T *t_out, MCW_T *s_out) {
