@@ -25,7 +25,7 @@ upper = $(shell echo $(1) | tr a-z A-Z)
 NONWARP_TESTS := tabulated mis estimator multijitter vmath pointsets erfc
 SELECT := -DMCW_SELECT_MODULES $(foreach m,$(MODULES),-DMCW_HAVE_$(call upper,$(m))=1)
 
-.PHONY: all test test-c test-headers test-select test-py report bench bench-driver bench-peers docs chi2-summary accuracy lib clean \
+.PHONY: render figures all test test-c test-headers test-select test-py report bench bench-driver bench-peers docs chi2-summary accuracy lib clean \
 	vecreport vecreport-vmath bench-vmath
 
 all: $(VENV)/.built
@@ -175,3 +175,27 @@ vecreport:
 
 accuracy: $(VENV)/.built
 	$(PY) -m mcwarp.accuracy
+
+# ---- `make render`, `make figures`: the example renderer (examples/render.c) -----------
+# Its module list is written once, on the `MODULES:` line of examples/render.c.  It is
+# compiled against a staged include directory holding the headers of exactly those
+# modules (plus common.h, status.h, pcg32.h and the private impl/ bodies), so including
+# any other module's header fails to compile; it links nothing of mcwarp (header-only).
+RENDER_MODULES := $(shell sed -n 's/^ \* MODULES://p' examples/render.c)
+RENDER_INC := $(BUILD)/render/include
+RENDER_BIN := $(BUILD)/render/render
+RENDER_ARGS ?=
+$(RENDER_BIN): examples/render.c $(HEADERS)
+	@rm -rf $(RENDER_INC) && mkdir -p $(RENDER_INC)/mcwarp
+	cp -r csrc/mcwarp/impl csrc/mcwarp/common.h csrc/mcwarp/status.h csrc/mcwarp/pcg32.h \
+	  $(RENDER_MODULES:%=csrc/mcwarp/%.h) $(RENDER_INC)/mcwarp/
+	$(CC) $(CWARN) $(CFLAGS_FP) -pthread -I$(RENDER_INC) examples/render.c -lm -o $@
+
+render: $(RENDER_BIN)
+	./$(RENDER_BIN) --png $(BUILD)/render.png --pfm $(BUILD)/render.pfm $(RENDER_ARGS)
+	@echo "render: wrote $(BUILD)/render.png and $(BUILD)/render.pfm (modules:$(RENDER_MODULES))"
+
+# The lecture's comparisons at equal spp and at equal time, RMSE against a cached
+# high-sample reference: docs/images/*.png and docs/images/figures.md (python3, stdlib only).
+figures: $(RENDER_BIN)
+	$(PYTHON) examples/figures.py --renderer $(RENDER_BIN) --cache $(BUILD)/render --out docs/images
