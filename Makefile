@@ -179,7 +179,7 @@ accuracy: $(VENV)/.built
 # ---- `make render`, `make figures`: the example renderer (examples/render.c) -----------
 # Its module list is written once, on the `MODULES:` line of examples/render.c.  It is
 # compiled against a staged include directory holding the headers of exactly those
-# modules (plus common.h, status.h, pcg32.h and the private impl/ bodies), so including
+# modules (plus common.h, status.h, registry.h, pcg32.h and the private impl/ bodies), so including
 # any other module's header fails to compile; it links nothing of mcwarp (header-only).
 RENDER_MODULES := $(shell sed -n 's/^ \* MODULES://p' examples/render.c)
 RENDER_INC := $(BUILD)/render/include
@@ -187,7 +187,7 @@ RENDER_BIN := $(BUILD)/render/render
 RENDER_ARGS ?=
 $(RENDER_BIN): examples/render.c $(HEADERS)
 	@rm -rf $(RENDER_INC) && mkdir -p $(RENDER_INC)/mcwarp
-	cp -r csrc/mcwarp/impl csrc/mcwarp/common.h csrc/mcwarp/status.h csrc/mcwarp/pcg32.h \
+	cp -r csrc/mcwarp/impl csrc/mcwarp/common.h csrc/mcwarp/status.h csrc/mcwarp/registry.h csrc/mcwarp/pcg32.h \
 	  $(RENDER_MODULES:%=csrc/mcwarp/%.h) $(RENDER_INC)/mcwarp/
 	$(CC) $(CWARN) $(CFLAGS_FP) -pthread -I$(RENDER_INC) examples/render.c -lm -o $@
 

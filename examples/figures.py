@@ -11,6 +11,7 @@ Writes docs/images/*.png, docs/images/figures.md and figures.json, and the READM
 between the figures markers.  Python 3 standard library only.
 """
 import argparse
+import hashlib
 import json
 import os
 import re
@@ -22,15 +23,15 @@ import zlib
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 W, H, SEED, THREADS = 160, 120, 7, 1  # one thread: cleaner times on a shared machine
-REF_SPP = 8192  # MIS; its own noise is under 2 % of the smallest RMSE below (see figures.md)
+REF_SPP = 4096  # MIS, rendered on 2 threads (its time is not reported)
 REPEATS = 3     # each timed render runs this many times; the median time is reported
 CALIBRATE_SPP = 64  # time per sample of each strategy, from a render of this many spp
 
 # (id, title, scene, strategies, equal-spp counts, the equal-time budget's render)
 COMPARISONS = [
     ("a", "Glossy reflection: uniform hemisphere vs BRDF-lobe importance sampling", "full",
-     ["uniform", "cosine", "brdf"], [5, 75], ("uniform", 75)),
-    ("b", "Direct light from the area source: hemisphere vs light sampling vs MIS", "area",
+     ["uniform", "cosine", "brdf", "mis"], [5, 75], ("uniform", 75)),
+    ("b", "Direct light from the area sources: hemisphere vs light sampling vs MIS", "area",
      ["uniform", "light", "mis"], [16], ("mis", 64)),
 ]
 IMAGES = {"a": ["uniform", "brdf"], "b": ["uniform", "light", "mis"]}
@@ -48,6 +49,7 @@ def render(exe, scene, strategy, spp, ref=None, png=None, pfm=None, repeats=1, t
         runs.append(json.loads(out))
     res = runs[0]
     res["seconds"] = statistics.median(r["seconds"] for r in runs)
+    res["cpu_seconds"] = statistics.median(r["cpu_seconds"] for r in runs)
     return res
 
 
@@ -77,11 +79,13 @@ def main(argv=None):
     os.makedirs(args.cache, exist_ok=True)
     rows = []
     for cid, title, scene, strategies, spps, (budget_strategy, budget_spp) in COMPARISONS:
-        ref = os.path.join(args.cache, "ref_%s_%dx%d_seed%d_mis%d.pfm" % (scene, W, H, SEED + 1, REF_SPP))
+        # the cache key holds a hash of render.c: an edited scene gets a new reference
+        src = hashlib.sha1(open(os.path.join(ROOT, "examples", "render.c"), "rb").read()).hexdigest()[:12]
+        ref = os.path.join(args.cache, "ref_%s_%s_%dx%d_seed%d_mis%d.pfm" % (src, scene, W, H, SEED + 1, REF_SPP))
         if not os.path.exists(ref):  # another seed than the images', so its noise is independent
             print("figures: rendering the reference %s (once, cached)" % ref, flush=True)
             cmd = [args.renderer, "--scene", scene, "--strategy", "mis", "--spp", str(REF_SPP),
-                   "--seed", str(SEED + 1), "--width", str(W), "--height", str(H), "--threads", str(THREADS),
+                   "--seed", str(SEED + 1), "--width", str(W), "--height", str(H), "--threads", "2",
                    "--pfm", ref + ".tmp", "--png", os.path.join(args.out, "%s_reference.png" % cid)]
             subprocess.run(cmd, check=True, capture_output=True)
             os.replace(ref + ".tmp", ref)
@@ -97,7 +101,7 @@ def main(argv=None):
                 rows.append(r)
                 print(json.dumps(r), flush=True)
         for s in strategies:  # time per sample, measured on a render long enough to time
-            per_spp[s] = render(args.renderer, scene, s, CALIBRATE_SPP, repeats=REPEATS)["seconds"] / CALIBRATE_SPP
+            per_spp[s] = render(args.renderer, scene, s, CALIBRATE_SPP, repeats=REPEATS)["cpu_seconds"] / CALIBRATE_SPP
         budget = per_spp[budget_strategy] * budget_spp  # the equal-time budget, in seconds
         for s in strategies:
             spp = max(1, int(round(budget / per_spp[s])))
@@ -105,7 +109,7 @@ def main(argv=None):
             r = render(args.renderer, scene, s, spp, ref=ref, png=png, repeats=REPEATS)
             if png:
                 recompress_png(png)
-            r.update(comparison=cid, budget="equal time (%.3f s)" % budget,
+            r.update(comparison=cid, budget="equal time (%.3f s CPU)" % budget,
                      image=os.path.basename(png) if png else None)
             rows.append(r)
             print(json.dumps(r), flush=True)
@@ -126,17 +130,23 @@ def main(argv=None):
 
 
 def markdown(rows):
+    noise = ", ".join("(%s) %.4f" % (r["comparison"], r["rmse"] * (r["spp"] / REF_SPP) ** 0.5) for r in rows
+                      if r["strategy"] == "mis" and r["budget"] == "equal spp" and r["spp"] >= 16)
     lines = ["%dx%d pixels, seed %d, %d threads; RMSE of the linear image (all pixels and channels) "
-             "against a %d-spp MIS reference of another seed; seconds: median of %d renders. "
-             "`light` and `mis` trace two rays per sample (one light, one BRDF sample; `light` only "
-             "one where there is no sky), the others one.\n" % (W, H, SEED, THREADS, REF_SPP, REPEATS),
-             "| figure | budget | strategy | spp | seconds | RMSE | RMSE / uniform's |",
+             "against a %d-spp MIS reference of another seed; CPU seconds of the render (one thread, "
+             "so wall time too on an idle machine): median of %d renders. "
+             "`light` and `mis` trace three rays per sample (one sample of each light, one BRDF sample; "
+             "`light` two where there is no sky), the others one. Equal time: each strategy gets the spp "
+             "that fits the budget by its time per sample (measured at %d spp). The reference's own noise, "
+             "bounded by MIS's RMSE at equal spp times sqrt(spp / %d): %s.\n"
+             % (W, H, SEED, THREADS, REF_SPP, REPEATS, CALIBRATE_SPP, REF_SPP, noise),
+             "| figure | budget | strategy | spp | CPU s | RMSE | RMSE / uniform's |",
              "|---|---|---|---:|---:|---:|---:|"]
     for r in rows:
         uni = [q for q in rows if q["comparison"] == r["comparison"] and q["budget"] == r["budget"]
                and q["strategy"] == "uniform" and (q["budget"] != "equal spp" or q["spp"] == r["spp"])]
         lines.append("| (%s) %s | %s | %s | %d | %.3f | %.4f | %.3f |" % (
-            r["comparison"], r["scene"], r["budget"], r["strategy"], r["spp"], r["seconds"], r["rmse"],
+            r["comparison"], r["scene"], r["budget"], r["strategy"], r["spp"], r["cpu_seconds"], r["rmse"],
             r["rmse"] / uni[0]["rmse"]))
     return "\n".join(lines) + "\n\n"
 

@@ -1,12 +1,12 @@
 /* examples/render.c -- a small direct-lighting renderer built on mcwarp's warps.
  *
  * The lecture's scene: a ground plane, a diffuse sphere, a glossy (Phong) sphere, a
- * spherical area light and a sky.  Every pixel estimates the light reflected towards the
+ * rough-metal (GGX microfacet) sphere, two area lights (a sphere and a quad) and a sky.  Every pixel estimates the light reflected towards the
  * camera at the first surface its (pixel-centre) ray hits,
  *
  *     L_o(x, wo) = integral over the hemisphere of  f(wo, wi) L_in(x, wi) cos(theta_i) dwi,
  *
- * where L_in is the light's radiance if a ray from x along wi hits the light first, the
+ * where L_in is a light's radiance if a ray from x along wi hits that light first, the
  * sky's if it escapes, and 0 if it hits other geometry (direct light only, no bounces).
  * The Monte Carlo estimator averages f L_in cos / p(wi) over directions wi drawn from a
  * density p; the strategies differ only in p, so every image converges to the same
@@ -15,13 +15,17 @@
  *   uniform  p = 1 / (2 pi), the whole hemisphere ("no importance sampling");
  *   cosine   p = cos / pi: follows the cosine factor;
  *   brdf     p follows f cos: cosine on diffuse surfaces, the Phong lobe about the mirror
- *            direction on the glossy sphere ("with importance sampling");
- *   light    the light's term by sampling the cone of directions the sphere light
- *            subtends (uniform in its solid angle), the sky's term by a brdf sample that
- *            counts only the sky: two rays per sample, each term estimated once;
- *   mis      the same two samples, but the light's term is taken from both, weighted by
+ *            direction on the glossy sphere ("with importance sampling"), the GGX normals
+ *            visible from the camera, reflected, on the rough metal;
+ *   light    each light's term by sampling its solid angle (the cone of directions the
+ *            sphere subtends; the spherical rectangle of the quad), the sky's term by a
+ *            brdf sample that counts only the sky: three rays per sample, each term
+ *            estimated once;
+ *   mis      the same three samples, but each light's term is taken from its own sample
+ *            and from the brdf sample, weighted by
  *            the power heuristic (Veach 1995): the light sample wins for small lights and
- *            rough surfaces, the brdf sample for sharp lobes.
+ *            rough surfaces (the diffuse and metal spheres), the brdf sample for sharp
+ *            lobes (the glossy sphere's reflection of the light).
  *
  * Every random number of pixel i comes from its own PCG32 stream (seed, stream i), so an
  * image does not depend on the number of threads.  Output: PFM (linear radiance) and PNG
@@ -29,7 +33,7 @@
  *
  * The mcwarp modules it uses, listed once (`make render` compiles it against the headers
  * of exactly these modules, so using another one is a compile error):
- * MODULES: sphere disk cosine phong cone frame mis
+ * MODULES: sphere disk cosine phong cone frame mis microfacet profile rectangle
  */
 #define _POSIX_C_SOURCE 200112L /* clock_gettime */
 #include <math.h>
@@ -42,8 +46,10 @@
 #include "mcwarp/cone.h"   /* uniform in the cone of directions of a sphere light */
 #include "mcwarp/cosine.h" /* cosine-weighted hemisphere */
 #include "mcwarp/frame.h"  /* local (normal = +z) <-> world */
+#include "mcwarp/microfacet.h" /* GGX: D, G2, visible normals */
 #include "mcwarp/mis.h"    /* power heuristic */
 #include "mcwarp/pcg32.h"  /* random numbers, one stream per pixel */
+#include "mcwarp/rectangle.h" /* uniform in the solid angle of a quad light */
 #include "mcwarp/phong.h"  /* the Phong lobe about an axis */
 #include "mcwarp/sphere.h" /* uniform hemisphere */
 
@@ -59,17 +65,24 @@ static double dot(vec3 a, vec3 b) { return mcw_dot_f64(a, b); }
 static vec3 normalize(vec3 a) { return scale(a, 1.0 / sqrt(dot(a, a))); }
 
 /* ------------------------------------------------------------------ the scene */
-enum { MAT_DIFFUSE, MAT_PHONG, MAT_LIGHT };
+enum { MAT_DIFFUSE, MAT_PHONG, MAT_METAL, MAT_LIGHT };
 typedef struct { vec3 centre; double radius; int material; vec3 colour; } sphere;
 
-#define N_SPHERES 3
-#define LIGHT 2                /* index of the sphere light */
-#define PHONG_EXPONENT 80.0    /* cos^n lobe of the glossy sphere */
+#define N_SPHERES 4
+#define LIGHT 3                /* index of the sphere light */
+#define PHONG_EXPONENT 400.0   /* cos^n lobe of the glossy sphere */
+#define METAL_ALPHA 0.3        /* GGX roughness of the metal sphere */
 static const sphere spheres[N_SPHERES] = {
-    {{-1.15, 0.9, 0.0}, 0.9, MAT_DIFFUSE, {0.75, 0.28, 0.22}}, /* albedo */
-    {{1.15, 0.9, 0.0}, 0.9, MAT_PHONG, {0.9, 0.8, 0.55}},     /* specular colour */
+    {{-1.9, 0.8, 0.0}, 0.8, MAT_DIFFUSE, {0.75, 0.28, 0.22}}, /* albedo */
+    {{0.0, 0.8, 0.0}, 0.8, MAT_PHONG, {0.9, 0.9, 0.9}},       /* specular colour */
+    {{1.9, 0.8, 0.0}, 0.8, MAT_METAL, {0.95, 0.64, 0.54}},    /* Fresnel F0 (copper) */
     {{-0.9, 3.3, 2.2}, 0.45, MAT_LIGHT, {60.0, 54.0, 44.0}},  /* emitted radiance */
 };
+
+/* The quad light: a rectangle at height QUAD_Y, emitting downwards only. */
+#define QUAD_Y 3.6
+static const vec3 quad_corner = {0.6, QUAD_Y, -1.2}, quad_ex = {1.6, 0.0, 0.0}, quad_ey = {0.0, 0.0, 1.0};
+static const vec3 quad_radiance = {12.0, 15.0, 20.0};
 
 typedef struct { int sky; } scene; /* "full": sky on; "area": the area light alone */
 
@@ -86,14 +99,20 @@ static vec3 ground_albedo(vec3 p) {
     return k ? v3(0.55, 0.55, 0.55) : v3(0.3, 0.3, 0.3);
 }
 
-typedef struct { double t; int id; } hit; /* id: sphere index, N_SPHERES = ground, -1 = none */
+#define GROUND N_SPHERES
+#define QUAD (N_SPHERES + 1)
+typedef struct { double t; int id; } hit; /* id: a sphere's index, GROUND, QUAD, -1 = none */
 
 /* Nearest intersection of the ray o + t d (|d| = 1) with t > 0. */
 static hit trace(vec3 o, vec3 d) {
     hit h;
     int i;
     h.t = INFINITY; h.id = -1;
-    if (d.y < 0) { h.t = -o.y / d.y; h.id = N_SPHERES; } /* the ground plane y = 0 */
+    if (d.y < 0) { h.t = -o.y / d.y; h.id = GROUND; } /* the ground plane y = 0 */
+    if (d.y != 0 && (QUAD_Y - o.y) / d.y > 1e-9) {     /* the quad */
+        double t = (QUAD_Y - o.y) / d.y, x = o.x + t * d.x - quad_corner.x, z = o.z + t * d.z - quad_corner.z;
+        if (x >= 0 && x <= quad_ex.x && z >= 0 && z <= quad_ey.z && t < h.t) { h.t = t; h.id = QUAD; }
+    }
     for (i = 0; i < N_SPHERES; ++i) {
         vec3 oc = sub(o, spheres[i].centre);
         double b = dot(oc, d), c = dot(oc, oc) - spheres[i].radius * spheres[i].radius;
@@ -113,6 +132,11 @@ typedef struct {
     int material;
     vec3 colour;      /* diffuse albedo or Phong specular colour */
     vec3 mirror;      /* the mirror direction of wo, the Phong lobe's axis */
+    vec3 wo_local;    /* towards the camera, in the frame (the microfacet view) */
+    vec3 cone_axis;   /* the cone of directions to the sphere light ... */
+    double cone_omc;  /* ... and 1 - cos of its half-angle */
+    mcw_spherical_rectangle_f64 quad; /* the quad light as seen from p */
+    int quad_ok;      /* 0 if p is not below the quad (nothing to sample) */
 } surface;
 
 /* f(wo, wi) for wi above the surface.  Phong (normalised, Lafortune and Willems 1994):
@@ -120,6 +144,16 @@ typedef struct {
  * direction; written as ks (n + 2)/(n + 1) times the lobe's own pdf (n + 1)/(2 pi) cos^n. */
 static vec3 brdf(const surface *s, vec3 wi) {
     if (s->material == MAT_DIFFUSE) return scale(s->colour, 1 / PI);
+    if (s->material == MAT_METAL) {
+        /* Cook-Torrance: D(m) G2 F / (4 cos_o cos_i), m the half vector (Walter et al.
+         * 2007), F Schlick's approximation.  mcwarp's microfacet "wi" is the view. */
+        mcw_vec2_f64 a = {METAL_ALPHA, METAL_ALPHA};
+        vec3 l = mcw_frame_to_local_f64(s->frame, wi), v = s->wo_local, m = normalize(add(l, v));
+        double c = 1 - dot(l, m), c5 = c * c * c * c * c;
+        vec3 fresnel = add(s->colour, scale(sub(v3(1, 1, 1), s->colour), c5));
+        if (l.z <= 0 || v.z <= 0) return v3(0, 0, 0);
+        return scale(fresnel, mcw_ggx_d_f64(m, a) * mcw_ggx_g2_f64(v, a, l) / (4 * l.z * v.z));
+    }
     return scale(s->colour, (PHONG_EXPONENT + 2) / (PHONG_EXPONENT + 1) *
                             mcw_square_to_phong_lobe_axis_pdf_f64(wi, PHONG_EXPONENT, s->mirror));
 }
@@ -128,32 +162,59 @@ static vec3 brdf(const surface *s, vec3 wi) {
 static vec3 sample_brdf(const surface *s, mcw_vec2_f64 u) {
     if (s->material == MAT_DIFFUSE)
         return mcw_frame_to_world_f64(s->frame, mcw_square_to_cosine_hemisphere_f64(u));
+    if (s->material == MAT_METAL) { /* a visible normal m, and the view reflected about it */
+        mcw_vec2_f64 a = {METAL_ALPHA, METAL_ALPHA};
+        vec3 v = s->wo_local, m = mcw_square_to_ggx_visible_f64(u, a, v);
+        return mcw_frame_to_world_f64(s->frame, sub(scale(m, 2 * dot(v, m)), v));
+    }
     return mcw_square_to_phong_lobe_axis_f64(u, PHONG_EXPONENT, s->mirror);
 }
 static double pdf_brdf(const surface *s, vec3 wi) {
     if (s->material == MAT_DIFFUSE)
         return mcw_square_to_cosine_hemisphere_pdf_f64(mcw_frame_to_local_f64(s->frame, wi));
+    if (s->material == MAT_METAL) {
+        mcw_vec2_f64 a = {METAL_ALPHA, METAL_ALPHA};
+        return mcw_ggx_visible_reflect_pdf_f64(mcw_frame_to_local_f64(s->frame, wi), a, s->wo_local);
+    }
     return mcw_square_to_phong_lobe_axis_pdf_f64(wi, PHONG_EXPONENT, s->mirror);
 }
 
-/* The cone of directions from p to the sphere light: its axis and 1 - cos(half-angle),
- * from sin^2 = (r/d)^2 as sin^2 / (1 + cos), which does not cancel for a far light. */
-static double light_cone(vec3 p, vec3 *axis) {
-    vec3 to = sub(spheres[LIGHT].centre, p);
+/* ------------------------------------------------------------------ the lights */
+enum { NO_LIGHT, SPHERE_LIGHT, QUAD_LIGHT };
+
+/* Prepared once per shading point, sampled spp times.  The sphere: the cone of directions
+ * from p, its axis and 1 - cos(half-angle) from sin^2 = (r/d)^2 as sin^2 / (1 + cos),
+ * which does not cancel for a far light.  The quad: its spherical rectangle from p (Urena
+ * et al. 2013); refused (status) if p is in its plane. */
+static void prepare_lights(surface *s) {
+    vec3 to = sub(spheres[LIGHT].centre, s->p);
     double d2 = dot(to, to), s2 = spheres[LIGHT].radius * spheres[LIGHT].radius / d2;
-    *axis = scale(to, 1 / sqrt(d2));
-    return s2 / (1 + sqrt(1 - s2));
+    s->cone_axis = scale(to, 1 / sqrt(d2));
+    s->cone_omc = s2 / (1 + sqrt(1 - s2));
+    s->quad_ok = s->p.y < QUAD_Y &&
+                 mcw_spherical_rectangle_setup_f64(sub(quad_corner, s->p), quad_ex, quad_ey, &s->quad) == MCW_OK;
+}
+
+/* A direction towards light k, uniform in its solid angle, and that density. */
+static vec3 sample_light(const surface *s, int k, mcw_vec2_f64 u) {
+    if (k == SPHERE_LIGHT) return mcw_square_to_uniform_cap_axis_f64(u, s->cone_omc, s->cone_axis);
+    return mcw_square_to_spherical_rectangle_f64(u, s->quad);
+}
+static double pdf_light(const surface *s, int k, vec3 wi) {
+    if (k == SPHERE_LIGHT) return mcw_square_to_uniform_cap_axis_pdf_f64(wi, s->cone_omc, s->cone_axis);
+    return s->quad_ok ? mcw_square_to_spherical_rectangle_pdf_f64(wi, s->quad) : 0;
 }
 
 /* ------------------------------------------------------------------ the estimators */
 enum { S_UNIFORM, S_COSINE, S_BRDF, S_LIGHT, S_MIS, N_STRATEGIES };
 static const char *strategy_names[N_STRATEGIES] = {"uniform", "cosine", "brdf", "light", "mis"};
 
-/* The radiance arriving along the ray p + t wi, split into the light's and the sky's. */
-static vec3 incoming(const scene *sc, vec3 p, vec3 wi, int *hit_light) {
+/* The radiance arriving along the ray p + t wi; *light says which light it came from. */
+static vec3 incoming(const scene *sc, vec3 p, vec3 wi, int *light) {
     hit h = trace(p, wi);
-    *hit_light = h.id == LIGHT;
-    if (h.id == LIGHT) return spheres[LIGHT].colour;
+    *light = h.id == LIGHT ? SPHERE_LIGHT : h.id == QUAD && wi.y > 0 ? QUAD_LIGHT : NO_LIGHT;
+    if (*light == SPHERE_LIGHT) return spheres[LIGHT].colour;
+    if (*light == QUAD_LIGHT) return quad_radiance;
     return h.id < 0 ? sky_radiance(sc, wi) : v3(0, 0, 0);
 }
 
@@ -187,35 +248,35 @@ static vec3 estimate(const scene *sc, const surface *s, int strategy, mcw_pcg32 
         li = incoming(sc, s->p, wi, &on_light);
         return scale(mul(brdf(s, wi), li), c / p);
     }
-    /* S_LIGHT and S_MIS: one sample of the light's cone, one of the brdf. */
+    /* S_LIGHT and S_MIS: one sample of each light, one of the brdf. */
     {
-        vec3 axis;
-        double omc = light_cone(s->p, &axis), pl, pb;
-        mcw_vec2_f64 u = next2(rng);
-        wi = mcw_square_to_uniform_cap_axis_f64(u, omc, axis);
-        pl = mcw_square_to_uniform_cap_axis_pdf_f64(wi, omc, axis);
-        c = dot(wi, s->n);
-        if (c > 0) {
+        int k;
+        double pb;
+        for (k = SPHERE_LIGHT; k <= QUAD_LIGHT; ++k) {
+            mcw_vec2_f64 u = next2(rng); /* drawn even if unused: streams stay aligned */
+            double pl;
+            if (k == QUAD_LIGHT && !s->quad_ok) continue;
+            wi = sample_light(s, k, u);
+            pl = pdf_light(s, k, wi);
+            c = dot(wi, s->n);
+            if (c <= 0) continue;
             li = incoming(sc, s->p, wi, &on_light);
-            if (on_light) {  /* the cone can be partly hidden by other geometry */
+            if (on_light == k) { /* not hidden by other geometry */
                 double w = strategy == S_MIS ? mcw_power_heuristic2_f64(1, pl, 1, pdf_brdf(s, wi)) : 1;
                 result = add(result, scale(mul(brdf(s, wi), li), w * c / pl));
             }
         }
         if (!sc->sky && strategy == S_LIGHT) return result; /* nothing left for it to find */
-        u = next2(rng);
-        wi = sample_brdf(s, u);
+        wi = sample_brdf(s, next2(rng));
         pb = pdf_brdf(s, wi);
         c = dot(wi, s->n);
         if (c > 0) {
             li = incoming(sc, s->p, wi, &on_light);
-            if (on_light) { /* the light's term: counted by the light sample alone, or MIS */
-                double w = strategy == S_MIS
-                    ? mcw_power_heuristic2_f64(1, pb, 1, mcw_square_to_uniform_cap_axis_pdf_f64(wi, omc, axis))
-                    : 0;
+            if (on_light != NO_LIGHT) { /* a light's term: its own sample's alone, or MIS */
+                double w = strategy == S_MIS ? mcw_power_heuristic2_f64(1, pb, 1, pdf_light(s, on_light, wi)) : 0;
                 li = scale(li, w);
             }
-            result = add(result, scale(mul(brdf(s, wi), li), c / pb)); /* the sky's term */
+            result = add(result, scale(mul(brdf(s, wi), li), c / pb)); /* and the sky's term */
         }
         return result;
     }
@@ -249,8 +310,9 @@ static vec3 render_pixel(const job *jb, int x, int y) {
     int i;
     if (h.id < 0) return sky_radiance(jb->sc, d);
     if (h.id == LIGHT) return spheres[LIGHT].colour;
+    if (h.id == QUAD) return d.y > 0 ? quad_radiance : v3(0, 0, 0);
     s.p = add(eye, scale(d, h.t));
-    if (h.id == N_SPHERES) {
+    if (h.id == GROUND) {
         s.n = v3(0, 1, 0); s.material = MAT_DIFFUSE; s.colour = ground_albedo(s.p);
     } else {
         s.n = normalize(sub(s.p, spheres[h.id].centre));
@@ -259,6 +321,8 @@ static vec3 render_pixel(const job *jb, int x, int y) {
     s.p = add(s.p, scale(s.n, 1e-7)); /* off the surface, so secondary rays miss it */
     s.frame = mcw_frame_from_normal_f64(s.n);
     s.mirror = normalize(sub(scale(s.n, 2 * dot(s.n, scale(d, -1))), scale(d, -1)));
+    s.wo_local = mcw_frame_to_local_f64(s.frame, scale(d, -1));
+    prepare_lights(&s);
     /* This pixel's own stream: the result depends on (seed, pixel) only. */
     mcw_pcg32_seed(&rng, jb->seed, (unsigned long long)y * (unsigned)jb->width + (unsigned)x);
     for (i = 0; i < jb->spp; ++i) sum = add(sum, estimate(jb->sc, &s, jb->strategy, &rng));
@@ -396,7 +460,8 @@ static void usage(void) {
             "usage: render [--strategy uniform|cosine|brdf|light|mis] [--scene full|area]\n"
             "              [--spp N] [--seed S] [--threads T] [--width W] [--height H]\n"
             "              [--pfm out.pfm] [--png out.png] [--ppm out.ppm] [--ref ref.pfm]\n"
-            "Prints one JSON line: the settings, the render time in seconds and, with --ref,\n"
+            "Prints one JSON line: the settings, the render's wall and CPU time in seconds and,\n"
+            "with --ref, "
             "the RMSE of the linear image against the reference.\n");
 }
 
@@ -406,8 +471,8 @@ int main(int argc, char **argv) {
     const char *pfm = NULL, *png = NULL, *ppm = NULL, *ref = NULL;
     pthread_t tids[64];
     job jobs[64];
-    struct timespec t0, t1;
-    double seconds, rmse = -1;
+    struct timespec t0, t1, c0, c1;
+    double seconds, cpu_seconds, rmse = -1;
     int i;
     memset(&jb, 0, sizeof jb);
     jb.width = 160; jb.height = 120; jb.spp = 16; jb.strategy = S_MIS; jb.threads = 2; jb.seed = 1;
@@ -445,13 +510,16 @@ int main(int argc, char **argv) {
     if (!jb.image) return 1;
 
     clock_gettime(CLOCK_MONOTONIC, &t0);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c0); /* all threads' CPU time: fair on a busy machine */
     for (i = 0; i < jb.threads; ++i) {
         jobs[i] = jb; jobs[i].index = i;
         if (pthread_create(&tids[i], NULL, render_rows, &jobs[i])) { fprintf(stderr, "render: pthread_create\n"); return 1; }
     }
     for (i = 0; i < jb.threads; ++i) pthread_join(tids[i], NULL);
     clock_gettime(CLOCK_MONOTONIC, &t1);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &c1);
     seconds = (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec);
+    cpu_seconds = (double)(c1.tv_sec - c0.tv_sec) + 1e-9 * (double)(c1.tv_nsec - c0.tv_nsec);
 
     if (ref) {
         float *r = read_pfm(ref, jb.width, jb.height);
@@ -472,9 +540,9 @@ int main(int argc, char **argv) {
         return 1;
     }
     printf("{\"scene\": \"%s\", \"strategy\": \"%s\", \"spp\": %d, \"seed\": %llu, \"width\": %d, "
-           "\"height\": %d, \"threads\": %d, \"seconds\": %.6f",
+           "\"height\": %d, \"threads\": %d, \"seconds\": %.6f, \"cpu_seconds\": %.6f",
            sc.sky ? "full" : "area", strategy_names[jb.strategy], jb.spp, jb.seed, jb.width,
-           jb.height, jb.threads, seconds);
+           jb.height, jb.threads, seconds, cpu_seconds);
     if (ref) printf(", \"rmse\": %.9g", rmse);
     printf("}\n");
     free(jb.image);
