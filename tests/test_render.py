@@ -116,3 +116,24 @@ def test_brdf_sampling_converges_to_the_mis_reference(renderer, tmp_path):
     lo = rmse(read_pfm(render(renderer, tmp_path, "area", "brdf", 64, 1, threads=2)), ref)
     hi = rmse(read_pfm(render(renderer, tmp_path, "area", "brdf", 1024, 1, threads=2)), ref)
     assert hi < 0.45 * lo, (lo, hi)
+
+
+def test_strategies_agree_pixel_by_pixel(renderer, tmp_path):
+    """Unbiased estimators converge to the same image: at 1024 spp each strategy's pixels
+    match the MIS reference (4096 spp, another seed) in the median of the relative
+    difference over the shaded pixels (summed RGB > 0.03; pixels that see the sky or a
+    light directly are identical in every image and left out).  Measured (seed 1):
+    median rel / median |rel| = -0.008 / 0.099 cosine, -0.006 / 0.086 brdf, 0.0003 / 0.0044
+    light (full scene), 0.0002 / 0.0009 light (area scene).  A diffuse pdf off by 20 %
+    (tried) moves the median to +0.071 for cosine and -0.069 for brdf: the bound 0.03 on
+    |median rel| is 4x the measured value and under half of that shift."""
+    def rel(scene, s):
+        ref = read_pfm(render(renderer, tmp_path, scene, "mis", 4096, 999, threads=2, name="ref")).sum(2)
+        img = read_pfm(render(renderer, tmp_path, scene, s, 1024, 1, threads=2)).sum(2)
+        keep = (ref > 0.03) & (img != ref)
+        return (img[keep] - ref[keep]) / ref[keep]
+
+    for scene, s, med, spread in (("full", "cosine", 0.03, 0.15), ("full", "brdf", 0.03, 0.13),
+                                  ("full", "light", 0.005, 0.01), ("area", "light", 0.002, 0.003)):
+        r = rel(scene, s)
+        assert abs(np.median(r)) < med and np.median(np.abs(r)) < spread, (scene, s, np.median(r), np.median(np.abs(r)))
