@@ -132,7 +132,7 @@ def main(argv=None):
 def markdown(rows):
     noise = ", ".join("(%s) %.4f" % (r["comparison"], r["rmse"] * (r["spp"] / REF_SPP) ** 0.5) for r in rows
                       if r["strategy"] == "mis" and r["budget"] == "equal spp" and r["spp"] >= 16)
-    lines = ["%dx%d pixels, seed %d, %d threads; RMSE of the linear image (all pixels and channels) "
+    lines = ["%dx%d pixels, seed %d, threads: %d; RMSE of the linear image (all pixels and channels) "
              "against a %d-spp MIS reference of another seed; CPU seconds of the render (one thread, "
              "so wall time too on an idle machine): median of %d renders. "
              "`light` and `mis` trace three rays per sample (one sample of each light, one BRDF sample; "

@@ -107,7 +107,7 @@ typedef struct { double t; int id; } hit; /* id: a sphere's index, GROUND, QUAD,
 static hit trace(vec3 o, vec3 d) {
     hit h;
     int i;
-    h.t = INFINITY; h.id = -1;
+    h.t = HUGE_VAL; h.id = -1;
     if (d.y < 0) { h.t = -o.y / d.y; h.id = GROUND; } /* the ground plane y = 0 */
     if (d.y != 0 && (QUAD_Y - o.y) / d.y > 1e-9) {     /* the quad */
         double t = (QUAD_Y - o.y) / d.y, x = o.x + t * d.x - quad_corner.x, z = o.z + t * d.z - quad_corner.z;
