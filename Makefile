@@ -179,8 +179,9 @@ accuracy: $(VENV)/.built
 # ---- `make render`, `make figures`: the example renderer (examples/render.c) -----------
 # Its module list is written once, on the `MODULES:` line of examples/render.c.  It is
 # compiled against a staged include directory holding the headers of exactly those
-# modules (plus common.h, status.h, registry.h, pcg32.h and the private impl/ bodies), so including
-# any other module's header fails to compile; it links nothing of mcwarp (header-only).
+# modules (plus common.h, status.h, registry.h, pcg32.h and the private impl/ bodies), so
+# including any other module's header fails to compile; it links nothing of mcwarp (it
+# uses the header-only scalar forms).  `make render RENDER_ARGS="--strategy brdf"`.
 RENDER_MODULES := $(shell sed -n 's/^ \* MODULES://p' examples/render.c)
 RENDER_INC := $(BUILD)/render/include
 RENDER_BIN := $(BUILD)/render/render

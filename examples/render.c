@@ -1,8 +1,9 @@
 /* examples/render.c -- a small direct-lighting renderer built on mcwarp's warps.
  *
  * The lecture's scene: a ground plane, a diffuse sphere, a glossy (Phong) sphere, a
- * rough-metal (GGX microfacet) sphere, two area lights (a sphere and a quad) and a sky.  Every pixel estimates the light reflected towards the
- * camera at the first surface its (pixel-centre) ray hits,
+ * rough-metal (GGX microfacet) sphere, two area lights (a sphere and a quad) and a sky.
+ * Every pixel estimates the light reflected towards the camera at the first surface its
+ * (pixel-centre) ray hits,
  *
  *     L_o(x, wo) = integral over the hemisphere of  f(wo, wi) L_in(x, wi) cos(theta_i) dwi,
  *
@@ -22,8 +23,8 @@
  *            brdf sample that counts only the sky: three rays per sample, each term
  *            estimated once;
  *   mis      the same three samples, but each light's term is taken from its own sample
- *            and from the brdf sample, weighted by
- *            the power heuristic (Veach 1995): the light sample wins for small lights and
+ *            and from the brdf sample, weighted by the power heuristic (Veach 1995):
+ *            the light sample wins for small lights and
  *            rough surfaces (the diffuse and metal spheres), the brdf sample for sharp
  *            lobes (the glossy sphere's reflection of the light).
  *
@@ -43,15 +44,15 @@
 #include <string.h>
 #include <time.h>
 
-#include "mcwarp/cone.h"   /* uniform in the cone of directions of a sphere light */
-#include "mcwarp/cosine.h" /* cosine-weighted hemisphere */
-#include "mcwarp/frame.h"  /* local (normal = +z) <-> world */
+#include "mcwarp/cone.h"       /* uniform in the cone of directions of a sphere light */
+#include "mcwarp/cosine.h"     /* cosine-weighted hemisphere */
+#include "mcwarp/frame.h"      /* local (normal = +z) <-> world */
 #include "mcwarp/microfacet.h" /* GGX: D, G2, visible normals */
-#include "mcwarp/mis.h"    /* power heuristic */
-#include "mcwarp/pcg32.h"  /* random numbers, one stream per pixel */
-#include "mcwarp/rectangle.h" /* uniform in the solid angle of a quad light */
-#include "mcwarp/phong.h"  /* the Phong lobe about an axis */
-#include "mcwarp/sphere.h" /* uniform hemisphere */
+#include "mcwarp/mis.h"        /* power heuristic */
+#include "mcwarp/pcg32.h"      /* random numbers, one stream per pixel */
+#include "mcwarp/phong.h"      /* the Phong lobe about an axis */
+#include "mcwarp/rectangle.h"  /* uniform in the solid angle of a quad light */
+#include "mcwarp/sphere.h"     /* uniform hemisphere */
 
 #define PI 3.14159265358979323846
 
@@ -79,12 +80,13 @@ static const sphere spheres[N_SPHERES] = {
     {{-0.9, 3.3, 2.2}, 0.45, MAT_LIGHT, {60.0, 54.0, 44.0}},  /* emitted radiance */
 };
 
-/* The quad light: a rectangle at height QUAD_Y, emitting downwards only. */
+/* The quad light: a rectangle at height QUAD_Y, edges along x and z (trace() assumes
+ * so), emitting downwards only. */
 #define QUAD_Y 3.6
 static const vec3 quad_corner = {0.6, QUAD_Y, -1.2}, quad_ex = {1.6, 0.0, 0.0}, quad_ey = {0.0, 0.0, 1.0};
 static const vec3 quad_radiance = {12.0, 15.0, 20.0};
 
-typedef struct { int sky; } scene; /* "full": sky on; "area": the area light alone */
+typedef struct { int sky; } scene; /* "full": sky on; "area": the area lights alone */
 
 /* The sky: a vertical gradient above the horizon (every ray below it hits the ground). */
 static vec3 sky_radiance(const scene *sc, vec3 w) {
