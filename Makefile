@@ -23,7 +23,7 @@ SOURCES := $(ALL_MODULES:%=csrc/%.c) csrc/registry.c
 upper = $(shell echo $(1) | tr a-z A-Z)
 # C tests of the modules that are not registry warps (tests/c/test_<name>.c).
 NONWARP_TESTS := tabulated mis estimator multijitter vmath pointsets erfc
-SELECT := -DMCW_SELECT_MODULES $(foreach m,$(MODULES),-DMCW_HAVE_$(call upper,$(m))=1)
+SELECT := -DMCW_SELECT_MODULES $(foreach m,$(sort $(MODULES)),-DMCW_HAVE_$(call upper,$(m))=1)
 
 .PHONY: all test test-c test-headers test-select test-py report bench bench-driver bench-peers docs chi2-summary accuracy lib clean \
 	vecreport vecreport-vmath bench-vmath
@@ -103,15 +103,56 @@ test-select:
 	@$(CC) $(CWARN) -Icsrc tests/c/test_select.c $(BUILD)/select/libmcwarp.a -lm -o $(BUILD)/select/test_select
 	./$(BUILD)/select/test_select cosine
 
-# The static library of the selected modules.
+# ---- `make lib MODULES="cosine cone" PRECISIONS=f32` and `make amalgamate` ------------
+# The static library of the selected modules (all by default) and precisions (f32 f64 by
+# default; one of them compiles with MCW_NO_F64 / MCW_NO_F32).  No compiled module needs
+# another's object (every one needs only registry.o), so MODULES is exactly what is built;
+# header dependencies (cone.h includes frame.h, ...) are inline and need nothing linked.
+# The configuration is kept in $(BUILD)/obj/config, rewritten only when it changes, and
+# every object depends on it: changing MODULES or PRECISIONS rebuilds, repeating does not.
+ALL_PRECISIONS := f32 f64
+PRECISIONS ?= $(ALL_PRECISIONS)
+LIB_MODULES := $(sort $(MODULES))
+LIB_PRECISIONS := $(sort $(PRECISIONS))
+ifneq ($(filter-out $(ALL_MODULES),$(LIB_MODULES)),)
+$(error unknown module(s) in MODULES: $(filter-out $(ALL_MODULES),$(LIB_MODULES)); valid names: $(ALL_MODULES))
+endif
+ifeq ($(LIB_MODULES),)
+$(error MODULES is empty; valid names: $(ALL_MODULES))
+endif
+ifneq ($(filter-out $(ALL_PRECISIONS),$(LIB_PRECISIONS)),)
+$(error unknown precision(s) in PRECISIONS: $(filter-out $(ALL_PRECISIONS),$(LIB_PRECISIONS)); valid: $(ALL_PRECISIONS))
+endif
+ifeq ($(LIB_PRECISIONS),)
+$(error PRECISIONS is empty; valid: $(ALL_PRECISIONS))
+endif
+LIB_PREC_FLAGS := $(foreach p,$(filter-out $(LIB_PRECISIONS),$(ALL_PRECISIONS)),-DMCW_NO_$(call upper,$(p)))
+LIB_CFLAGS := $(CWARN) $(CFLAGS_FP) $(SELECT) $(LIB_PREC_FLAGS)
+LIB_CONFIG := modules: $(LIB_MODULES); precisions: $(LIB_PRECISIONS); cc: $(CC) $(LIB_CFLAGS)
+LIB_OBJ := $(LIB_MODULES:%=$(BUILD)/obj/%.o) $(BUILD)/obj/registry.o
+
+.PHONY: FORCE amalgamate module-sizes
+$(BUILD)/obj/config: FORCE
+	@mkdir -p $(@D)
+	@echo '$(LIB_CONFIG)' | cmp -s - $@ || echo '$(LIB_CONFIG)' > $@
+$(BUILD)/obj/%.o: csrc/%.c $(HEADERS) $(BUILD)/obj/config
+	$(CC) $(LIB_CFLAGS) -Icsrc -c $< -o $@
+
 lib: $(BUILD)/libmcwarp.a
-$(BUILD)/libmcwarp.a: $(HEADERS) $(MODULES:%=csrc/%.c) csrc/registry.c
-	@mkdir -p $(BUILD)/obj
+$(BUILD)/libmcwarp.a: $(LIB_OBJ)
 	@rm -f $@
-	for m in $(MODULES) registry; do \
-	  $(CC) $(CWARN) $(CFLAGS_FP) $(SELECT) -Icsrc -c csrc/$$m.c -o $(BUILD)/obj/$$m.o || exit 1; \
-	done
-	ar rcs $@ $(MODULES:%=$(BUILD)/obj/%.o) $(BUILD)/obj/registry.o
+	ar rcs $@ $(LIB_OBJ)
+	@echo "libmcwarp.a: $(LIB_MODULES) ($(LIB_PRECISIONS))"
+
+# One stb-style header of the selected modules (python/mcwarp/_amalgamate.py, system python):
+# `#define MCWARP_IMPLEMENTATION` before including it in one file compiles their kernels.
+AMALGAMATE_OUT ?= $(if $(OUT),$(OUT),$(BUILD)/amalgamate/mcwarp.h)
+amalgamate:
+	$(PYTHON) python/mcwarp/_amalgamate.py --out $(AMALGAMATE_OUT) $(LIB_MODULES)
+
+# The object size of every module (README's table): python/mcwarp/_amalgamate.py --sizes.
+module-sizes:
+	$(PYTHON) python/mcwarp/_amalgamate.py --sizes --cc "$(CC)"
 
 report: $(VENV)/.built
 	$(PY) -m mcwarp.report

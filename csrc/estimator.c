@@ -15,14 +15,18 @@
         return bad ? MCW_ERR_INPUT : MCW_OK;                                                \
     }
 
+#ifndef MCW_NO_F32
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
 MCW__ESTIMATOR_BATCH
 #include "mcwarp/impl/prec_end.h"
+#endif
+#ifndef MCW_NO_F64
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
 MCW__ESTIMATOR_BATCH
 #include "mcwarp/impl/prec_end.h"
+#endif
 
 int mcw_welford_merge_n(mcw_welford_f64 *acc, size_t n, const mcw_welford_f64 *parts) {
     size_t i;

@@ -23,13 +23,17 @@
         return bad ? MCW_ERR_INPUT : MCW_OK;                                                \
     }
 
+#ifndef MCW_NO_F32
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
 MCW__FRAME_BATCH(mcw_frame_to_world, mcw_frame_to_world)
 MCW__FRAME_BATCH(mcw_frame_to_local, mcw_frame_to_local)
 #include "mcwarp/impl/prec_end.h"
+#endif
+#ifndef MCW_NO_F64
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
 MCW__FRAME_BATCH(mcw_frame_to_world, mcw_frame_to_world)
 MCW__FRAME_BATCH(mcw_frame_to_local, mcw_frame_to_local)
 #include "mcwarp/impl/prec_end.h"
+#endif

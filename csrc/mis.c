@@ -63,11 +63,15 @@ static int mcw__mis_sizes(size_t n, size_t k) {
         return bad ? MCW_ERR_INPUT : MCW_OK;                                                  \
     }
 
+#ifndef MCW_NO_F32
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
 MCW__MIS_BATCH
 #include "mcwarp/impl/prec_end.h"
+#endif
+#ifndef MCW_NO_F64
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
 MCW__MIS_BATCH
 #include "mcwarp/impl/prec_end.h"
+#endif

@@ -34,11 +34,15 @@
         return MCW_OK;                                                                      \
     }
 
+#ifndef MCW_NO_F32
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
 MCW__MULTIJITTER_BATCH
 #include "mcwarp/impl/prec_end.h"
+#endif
+#ifndef MCW_NO_F64
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
 MCW__MULTIJITTER_BATCH
 #include "mcwarp/impl/prec_end.h"
+#endif

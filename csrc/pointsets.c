@@ -177,11 +177,15 @@ static uint32_t mcw__bounded(mcw_pcg32 *rng, uint32_t bound) {
         return MCW_OK;                                                                      \
     }
 
+#ifndef MCW_NO_F32
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
 MCW__POINTSETS
 #include "mcwarp/impl/prec_end.h"
+#endif
+#ifndef MCW_NO_F64
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
 MCW__POINTSETS
 #include "mcwarp/impl/prec_end.h"
+#endif

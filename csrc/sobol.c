@@ -121,11 +121,15 @@ MCW__POINTS_VARIANTS(MCW__SOBOL_FILL)
         return MCW_OK;                                                                      \
     }
 
+#ifndef MCW_NO_F32
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
 MCW__SOBOL_BATCH
 #include "mcwarp/impl/prec_end.h"
+#endif
+#ifndef MCW_NO_F64
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
 MCW__SOBOL_BATCH
 #include "mcwarp/impl/prec_end.h"
+#endif

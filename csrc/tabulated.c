@@ -170,11 +170,15 @@ static int mcw__tab_valid(const void *table, size_t size, unsigned kind, int pre
         return bad ? MCW_ERR_INPUT : MCW_OK;                                                \
     }
 
+#ifndef MCW_NO_F32
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
 MCW__TABULATED
 #include "mcwarp/impl/prec_end.h"
+#endif
+#ifndef MCW_NO_F64
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
 MCW__TABULATED
 #include "mcwarp/impl/prec_end.h"
+#endif

@@ -32,17 +32,27 @@ static inline MCW__ATTR_AVX512 void mcw__stream_avx512(void *dst, const void *sr
 #ifndef MCW__MODULE_FUNCTIONS
 #define MCW__MODULE_FUNCTIONS(F)
 #endif
+#ifndef MCW_NO_F32 /* MCW_NO_F32 / MCW_NO_F64 leave a precision out (make lib PRECISIONS=...) */
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
+#ifndef MCW__SOA_HELPERS_F32 /* once per translation unit (several modules in one: amalgamation) */
+#define MCW__SOA_HELPERS_F32
 MCW__ISA_VARIANTS(MCW__SOA_HELPERS, ())
+#endif
 MCW__MODULE_REGISTRY(MCW__KERNELS)
 MCW__MODULE_FUNCTIONS(MCW__FKERNELS)
 #include "mcwarp/impl/prec_end.h"
+#endif
+#ifndef MCW_NO_F64
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
+#ifndef MCW__SOA_HELPERS_F64 /* once per translation unit (several modules in one: amalgamation) */
+#define MCW__SOA_HELPERS_F64
 MCW__ISA_VARIANTS(MCW__SOA_HELPERS, ())
+#endif
 MCW__MODULE_REGISTRY(MCW__KERNELS)
 MCW__MODULE_FUNCTIONS(MCW__FKERNELS)
 #include "mcwarp/impl/prec_end.h"
+#endif
 #undef MCW__MODULE_REGISTRY
 #undef MCW__MODULE_FUNCTIONS

@@ -36,6 +36,7 @@ int mcw__isa_level(void);
 /** The table sizes, visible to bindings. */
 enum mcw_limits { MCW_SOBOL_DIMENSIONS = MCW_SOBOL_MAX_DIMS, MCW_HALTON_DIMENSIONS = MCW_HALTON_MAX_DIMS };
 
+#ifndef MCW_NO_F32
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
 MCW_REGISTRY(MCW__PROTOS)
@@ -46,6 +47,8 @@ MCW__MIS_PROTOS
 MCW__ESTIMATOR_PROTOS
 MCW__MULTIJITTER_PROTOS
 #include "mcwarp/impl/prec_end.h"
+#endif
+#ifndef MCW_NO_F64
 #define MCW_PREC 64
 #include "mcwarp/impl/prec_begin.h"
 MCW_REGISTRY(MCW__PROTOS)
@@ -56,6 +59,7 @@ MCW__MIS_PROTOS
 MCW__ESTIMATOR_PROTOS
 MCW__MULTIJITTER_PROTOS
 #include "mcwarp/impl/prec_end.h"
+#endif
 
 MCW__ESTIMATOR_PROTOS_ONCE
 
