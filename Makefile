@@ -108,8 +108,11 @@ test-select:
 # default; one of them compiles with MCW_NO_F64 / MCW_NO_F32).  No compiled module needs
 # another's object (every one needs only registry.o), so MODULES is exactly what is built;
 # header dependencies (cone.h includes frame.h, ...) are inline and need nothing linked.
-# The configuration is kept in $(BUILD)/obj/config, rewritten only when it changes, and
-# every object depends on it: changing MODULES or PRECISIONS rebuilds, repeating does not.
+# The configuration is kept in two files, rewritten only when they change: $(BUILD)/obj/config
+# (compiler, flags, precisions: every object depends on it) and $(BUILD)/obj/modules (the
+# sorted list: registry.o, the only object that reads MCW_HAVE_*, depends on it).  Changing
+# MODULES compiles the new modules and registry.c; changing PRECISIONS or CC everything;
+# repeating a build, or the same list in another order, nothing.
 ALL_PRECISIONS := f32 f64
 PRECISIONS ?= $(ALL_PRECISIONS)
 LIB_MODULES := $(sort $(MODULES))
@@ -127,16 +130,20 @@ ifeq ($(LIB_PRECISIONS),)
 $(error PRECISIONS is empty; valid: $(ALL_PRECISIONS))
 endif
 LIB_PREC_FLAGS := $(foreach p,$(filter-out $(LIB_PRECISIONS),$(ALL_PRECISIONS)),-DMCW_NO_$(call upper,$(p)))
-LIB_CFLAGS := $(CWARN) $(CFLAGS_FP) $(SELECT) $(LIB_PREC_FLAGS)
-LIB_CONFIG := modules: $(LIB_MODULES); precisions: $(LIB_PRECISIONS); cc: $(CC) $(LIB_CFLAGS)
+LIB_CFLAGS := $(CWARN) $(CFLAGS_FP) $(LIB_PREC_FLAGS)
 LIB_OBJ := $(LIB_MODULES:%=$(BUILD)/obj/%.o) $(BUILD)/obj/registry.o
 
 .PHONY: FORCE amalgamate module-sizes
 $(BUILD)/obj/config: FORCE
 	@mkdir -p $(@D)
-	@echo '$(LIB_CONFIG)' | cmp -s - $@ || echo '$(LIB_CONFIG)' > $@
+	@echo '$(CC) $(LIB_CFLAGS)' | cmp -s - $@ || echo '$(CC) $(LIB_CFLAGS)' > $@
+$(BUILD)/obj/modules: FORCE
+	@mkdir -p $(@D)
+	@echo '$(LIB_MODULES)' | cmp -s - $@ || echo '$(LIB_MODULES)' > $@
 $(BUILD)/obj/%.o: csrc/%.c $(HEADERS) $(BUILD)/obj/config
 	$(CC) $(LIB_CFLAGS) -Icsrc -c $< -o $@
+$(BUILD)/obj/registry.o: csrc/registry.c $(HEADERS) $(BUILD)/obj/config $(BUILD)/obj/modules
+	$(CC) $(LIB_CFLAGS) $(SELECT) -Icsrc -c $< -o $@
 
 lib: $(BUILD)/libmcwarp.a
 $(BUILD)/libmcwarp.a: $(LIB_OBJ)
