@@ -102,6 +102,10 @@ test-select:
 	@$(MAKE) --no-print-directory lib MODULES=cosine BUILD=$(BUILD)/select >/dev/null
 	@$(CC) $(CWARN) -Icsrc tests/c/test_select.c $(BUILD)/select/libmcwarp.a -lm -o $(BUILD)/select/test_select
 	./$(BUILD)/select/test_select cosine
+	@$(MAKE) --no-print-directory lib MODULES=cosine PRECISIONS=f32 BUILD=$(BUILD)/select32 >/dev/null
+	@nm -g --defined-only $(BUILD)/select32/libmcwarp.a | grep -q ' T mcw_square_to_cosine_hemisphere_f32_n$$' && \
+	  ! nm -g --defined-only $(BUILD)/select32/libmcwarp.a | grep '_f64\(_n\)\?$$' && \
+	  echo "select: PRECISIONS=f32 has the f32 kernels and no f64 symbol: ok"
 
 # ---- `make lib MODULES="cosine cone" PRECISIONS=f32` and `make amalgamate` ------------
 # The static library of the selected modules (all by default) and precisions (f32 f64 by
