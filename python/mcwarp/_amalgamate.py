@@ -100,7 +100,7 @@ def _filter_registry(text: str, compiled: list[str]) -> str:
             out.append(body)
             kept[kind].append(part)
     out.append(text[pos:])
-    return "".join(out)
+    return re.sub(r"\n{3,}", "\n\n", "".join(out))  # the gaps the dropped lists leave
 
 
 def _owner_of(name: str) -> str | None:
