@@ -170,3 +170,34 @@ int mcw_isa_set(int level) {
     MCW__STORE_LEVEL(&mcw__isa_current, level);
     return MCW_OK;
 }
+
+/* ---- Version and status strings. ---- */
+const char *mcw_version(void) { return MCW_VERSION_STRING; }
+
+/* One sentence per parameter error, built at compile time from MCW_PARAMS. */
+#define MCW__PSTATUS(id, name, size, shape, dflt, range) \
+    "parameter '" #name "' is out of range: it must be " range,
+static const char *const mcw__param_status[] = {MCW_PARAMS(MCW__PSTATUS)};
+
+const char *mcw_status_string(int status) {
+    switch (status) {
+    case MCW_OK: return "success";
+    case MCW_ERR_NULL: return "a required pointer was NULL while n > 0";
+    case MCW_ERR_SIZE:
+        return "a count is too large (n times the dimension overflows, or it exceeds a stated limit)";
+    case MCW_ERR_INPUT:
+        return "some input was non-finite or, for a forward map, outside [0, 1]; every output was "
+               "written, the bad ones are NaN or clamped";
+    case MCW_ERR_WEIGHTS: return "table: a weight was negative, NaN or infinite";
+    case MCW_ERR_ZERO_SUM: return "table: every weight was zero, so there is nothing to sample";
+    case MCW_ERR_RANGE: return "table: the interval [a, b] was empty, reversed or not finite";
+    case MCW_ERR_TABLE:
+        return "table: the memory is too small or misaligned, or holds no table of this kind "
+               "and precision";
+    case MCW_ERR_UNSUPPORTED: return "the instruction-set level is not available on this CPU or build";
+    default: break;
+    }
+    if (status <= MCW_ERR_PARAM && status > MCW_ERR_PARAM - (int)mcw_param_count())
+        return mcw__param_status[MCW_ERR_PARAM - status];
+    return "unknown mcwarp status code";
+}

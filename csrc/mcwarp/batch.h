@@ -13,5 +13,11 @@
 
 #include "mcwarp/common.h"
 #include "mcwarp/impl/protos.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_BATCH_H */

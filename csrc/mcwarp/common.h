@@ -13,10 +13,26 @@
 #include <stdint.h>
 
 #include "mcwarp/status.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
 
-#define MCWARP_VERSION_MAJOR 0
-#define MCWARP_VERSION_MINOR 1
-#define MCWARP_VERSION_PATCH 0
+/* The version, in this one place: setup.py (the Python package's version), the shared
+ * library's soname and file name, mcwarp.pc and the CMake package all read these three
+ * lines; mcw_version() returns MCW_VERSION_STRING as the library was compiled. */
+#define MCW_VERSION_MAJOR 0
+#define MCW_VERSION_MINOR 1
+#define MCW_VERSION_PATCH 0
+/** "MAJOR.MINOR.PATCH" */
+#define MCW_VERSION_STRING MCW__XSTR(MCW_VERSION_MAJOR) "." MCW__XSTR(MCW_VERSION_MINOR) "." MCW__XSTR(MCW_VERSION_PATCH)
+/** One number for #if tests: MAJOR * 10000 + MINOR * 100 + PATCH. */
+#define MCW_VERSION (MCW_VERSION_MAJOR * 10000 + MCW_VERSION_MINOR * 100 + MCW_VERSION_PATCH)
+#define MCW__STR(x) #x
+#define MCW__XSTR(x) MCW__STR(x)
+/* The names of earlier releases. */
+#define MCWARP_VERSION_MAJOR MCW_VERSION_MAJOR
+#define MCWARP_VERSION_MINOR MCW_VERSION_MINOR
+#define MCWARP_VERSION_PATCH MCW_VERSION_PATCH
 
 #define MCW__DEFINE_TYPES(T, tag)                                                     \
     /** A point in the plane (a square sample, a disk point). */                       \
@@ -55,4 +71,7 @@ MCW__DEFINE_TYPES(double, f64)
 #include "mcwarp/impl/vmath.inl"
 #include "mcwarp/impl/prec_end.h"
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_COMMON_H */

@@ -8,6 +8,9 @@
 
 #include "mcwarp/common.h"
 #include "mcwarp/disk.h" /* the concentric map that is lifted */
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
@@ -18,4 +21,7 @@
 #include "mcwarp/impl/cosine.inl"
 #include "mcwarp/impl/prec_end.h"
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_COSINE_H */

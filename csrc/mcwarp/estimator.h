@@ -30,6 +30,9 @@
 
 #include "mcwarp/common.h"
 #include "mcwarp/impl/welford_type.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /** Terms per block of the sums of mcw_welford_add_array_*. */
 #define MCW_WELFORD_BLOCK 256
@@ -129,4 +132,7 @@ MCW__WELFORD_ARRAY(float, f32)
 MCW__WELFORD_ARRAY(double, f64)
 #undef MCW__WELFORD_ARRAY
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_ESTIMATOR_H */

@@ -15,6 +15,9 @@
 #include "mcwarp/common.h"
 #include "mcwarp/hash.h"
 #include "mcwarp/impl/limits.h" /* MCW_HALTON_MAX_DIMS */
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 
 /** The prime base of dimension dim (< MCW_HALTON_MAX_DIMS). */
@@ -36,7 +39,7 @@ static inline double mcw_halton_value(uint64_t index, unsigned dim, uint32_t see
     uint32_t prefix = mcw_hash_combine_u32(mcw_hash_u32(seed), (uint32_t)dim);
     /* scrambled: every digit whose weight still counts in a double (the tail of zeros
      * of i gets random digits too); plain: the digits of i */
-    while (scramble ? weight * base > 0x1p-54 : index != 0) {
+    while (scramble ? weight * base > 5.551115123125783e-17 /* 2^-54 */ : index != 0) {
         unsigned digit = (unsigned)(index % base);
         index /= base;
         if (scramble) {
@@ -47,7 +50,7 @@ static inline double mcw_halton_value(uint64_t index, unsigned dim, uint32_t see
         sum += digit * weight;
         weight *= inv_base;
     }
-    return sum < 1.0 ? sum : 0x1.fffffffffffffp-1;
+    return sum < 1.0 ? sum : 0.9999999999999999 /* 1 - 2^-53 */;
 }
 
 #define MCW_PREC 32
@@ -59,4 +62,7 @@ static inline double mcw_halton_value(uint64_t index, unsigned dim, uint32_t see
 #include "mcwarp/impl/halton.inl"
 #include "mcwarp/impl/prec_end.h"
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_HALTON_H */

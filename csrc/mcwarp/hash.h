@@ -8,6 +8,9 @@
 #define MCWARP_HASH_H
 
 #include "mcwarp/common.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /** A 32-bit integer hash with low bias ("lowbias32", C. Wellons, hash-prospector, 2020). */
 static inline uint32_t mcw_hash_u32(uint32_t x) {
@@ -47,4 +50,7 @@ static inline uint32_t mcw_owen_scramble_u32(uint32_t x, uint32_t seed) {
     return mcw_reverse_bits_u32(x);
 }
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_HASH_H */

@@ -19,6 +19,9 @@
 #include "mcwarp/frame.h"
 #include "mcwarp/profile.h" /* the normal quantile (AS241) of the Beckmann visible-normal sampler */
 #include "mcwarp/phong.h" /* the Blinn-Phong lobe is the Phong lobe of exponent n + 1 */
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
@@ -33,4 +36,7 @@
 #include "mcwarp/impl/beckmann.inl"
 #include "mcwarp/impl/prec_end.h"
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_MICROFACET_H */

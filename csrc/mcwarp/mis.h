@@ -36,6 +36,9 @@
 #define MCWARP_MIS_H
 
 #include "mcwarp/common.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
@@ -46,4 +49,7 @@
 #include "mcwarp/impl/mis.inl"
 #include "mcwarp/impl/prec_end.h"
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_MIS_H */

@@ -44,6 +44,9 @@
 
 #include "mcwarp/common.h"
 #include "mcwarp/hash.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /** Element i (< l) of a pseudo-random permutation of 0..l-1 keyed by p (Kensler 2013,
  *  listing 3: a hash that is a bijection on the next power of two, by cycle walking). */
@@ -89,7 +92,7 @@ static inline double mcw_cmj_randfloat(uint32_t i, uint32_t p) {
     i ^= 0xdf6e307fu;
     i ^= i >> 17;
     i *= 1u | p >> 18;
-    return (double)i * 0x1p-32;
+    return (double)i * 2.3283064365386963e-10 /* 2^-32 */;
 }
 
 /** floor(sqrt(v)) exactly. */
@@ -153,8 +156,8 @@ static inline double mcw_pmj02_value(uint32_t index, unsigned dim, uint32_t seed
     uint32_t h = mcw_hash_combine_u32(mcw_hash_u32(seed ^ 0x706d6a30u), dim);
     uint32_t bits = dim ? mcw_sobol2_u32(index) : mcw_reverse_bits_u32(index);
     uint32_t lo = mcw_hash_combine_u32(mcw_hash_u32(h ^ 0x9e3779b9u), index);
-    double v = ((double)mcw_owen_scramble_u32(bits, h) + (double)lo * 0x1p-32) * 0x1p-32;
-    return v < 1.0 ? v : 0x1.fffffffffffffp-1;
+    double v = ((double)mcw_owen_scramble_u32(bits, h) + (double)lo * 2.3283064365386963e-10 /* 2^-32 */) * 2.3283064365386963e-10 /* 2^-32 */;
+    return v < 1.0 ? v : 0.9999999999999999 /* 1 - 2^-53 */;
 }
 
 #define MCW_PREC 32
@@ -166,4 +169,7 @@ static inline double mcw_pmj02_value(uint32_t index, unsigned dim, uint32_t seed
 #include "mcwarp/impl/multijitter.inl"
 #include "mcwarp/impl/prec_end.h"
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_MULTIJITTER_H */

@@ -11,6 +11,9 @@
 
 #include "mcwarp/common.h"
 #include "mcwarp/impl/pcg32_type.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define MCW__PCG32_MULT 6364136223846793005ULL
 
@@ -45,14 +48,17 @@ static inline uint32_t mcw_pcg32_bounded(mcw_pcg32 *rng, uint32_t bound) {
 
 /** A uniform float32 in [0, 1 - 2^-24], on the grid k 2^-24 (24 random bits). */
 static inline float mcw_pcg32_next_f32(mcw_pcg32 *rng) {
-    return (float)(mcw_pcg32_next_u32(rng) >> 8u) * 0x1p-24f;
+    return (float)(mcw_pcg32_next_u32(rng) >> 8u) * 5.9604645e-8f /* 2^-24 */;
 }
 
 /** A uniform float64 in [0, 1 - 2^-53], on the grid k 2^-53 (53 bits from two draws). */
 static inline double mcw_pcg32_next_f64(mcw_pcg32 *rng) {
     uint64_t hi = mcw_pcg32_next_u32(rng) >> 5u; /* 27 bits */
     uint64_t lo = mcw_pcg32_next_u32(rng) >> 6u; /* 26 bits */
-    return (double)((hi << 26u) | lo) * 0x1p-53;
+    return (double)((hi << 26u) | lo) * 1.1102230246251565e-16 /* 2^-53 */;
 }
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_PCG32_H */

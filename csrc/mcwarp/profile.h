@@ -7,6 +7,9 @@
 #define MCWARP_PROFILE_H
 
 #include "mcwarp/common.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"
@@ -17,4 +20,7 @@
 #include "mcwarp/impl/profile.inl"
 #include "mcwarp/impl/prec_end.h"
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_PROFILE_H */

@@ -17,6 +17,9 @@
 #include "mcwarp/common.h"
 #include "mcwarp/hash.h"
 #include "mcwarp/impl/limits.h" /* MCW_SOBOL_MAX_DIMS */
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 
 /* The 32 direction numbers of one dimension (dim < MCW_SOBOL_MAX_DIMS). */
@@ -57,4 +60,7 @@ static inline uint32_t mcw_sobol_owen_u32(uint32_t index, unsigned dim, uint32_t
 #include "mcwarp/impl/sobol.inl"
 #include "mcwarp/impl/prec_end.h"
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_SOBOL_H */

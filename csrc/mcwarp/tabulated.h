@@ -36,6 +36,9 @@
 #include <float.h>
 
 #include "mcwarp/common.h"
+#ifdef __cplusplus
+extern "C" {
+#endif
 
 /** The header every table starts with (precision-independent; 96 bytes). */
 typedef struct mcw_table_header {
@@ -86,4 +89,7 @@ static inline int mcw__tab_memory(void *mem, size_t size, size_t need) {
 #include "mcwarp/impl/tabulated.inl"
 #include "mcwarp/impl/prec_end.h"
 
+#ifdef __cplusplus
+}
+#endif
 #endif /* MCWARP_TABULATED_H */

@@ -45,8 +45,8 @@ static void make_inputs(void) {
     int i;
     mcw_pcg32_seed(&rng, 20261213u, 7u);
     for (i = 0; i < NRAND; ++i) {
-        u_all[i][0] = mcw_pcg32_next_f32(&rng);
-        u_all[i][1] = mcw_pcg32_next_f32(&rng);
+        u_all[i][0] = (double)mcw_pcg32_next_f32(&rng);
+        u_all[i][1] = (double)mcw_pcg32_next_f32(&rng);
     }
     for (i = 0; i < NEDGE; ++i) {
         u_all[NRAND + i][0] = edge[i / 5];
@@ -130,9 +130,9 @@ static results res32, res64;
 #define BARG(name, size) , PVAL_##size(name##_tb)
 
 /* Store helpers to widen results. */
-#define WIDEN_1(dst, v) ((dst)[0] = (v), (dst)[1] = 0, (dst)[2] = 0)
-#define WIDEN_2(dst, v) ((dst)[0] = (v).x, (dst)[1] = (v).y, (dst)[2] = 0)
-#define WIDEN_3(dst, v) ((dst)[0] = (v).x, (dst)[1] = (v).y, (dst)[2] = (v).z)
+#define WIDEN_1(dst, v) ((dst)[0] = (double)(v), (dst)[1] = 0, (dst)[2] = 0)
+#define WIDEN_2(dst, v) ((dst)[0] = (double)(v).x, (dst)[1] = (double)(v).y, (dst)[2] = 0)
+#define WIDEN_3(dst, v) ((dst)[0] = (double)(v).x, (dst)[1] = (double)(v).y, (dst)[2] = (double)(v).z)
 
 #define TEST_ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc, ref)  \
     static void MCW_FN(test_##stem)(results *r) {                                            \
@@ -166,7 +166,7 @@ static results res32, res64;
             finite &= MCW__CATT(MCW__BADX_, dout)(y) == 0 && isfinite(q);                    \
             positive &= q > 0;                                                               \
             MCW__CATT(WIDEN_, dout)(r->fwd[i], y);                                           \
-            r->pdf[i] = q;                                                                   \
+            r->pdf[i] = (double)q;                                                           \
             MCW__CATT(WIDEN_, din)(wb, back);                                                \
             for (k = 0; k < din; ++k) {                                                      \
                 r->inv[i][k] = wb[k];                                                        \
@@ -465,8 +465,8 @@ static void test_sincos_turns(void) {
         mcw_sincos_turns_f64(u, &s64, &c64);
         worst32 = fmax(worst32, fmax(fabs((double)s32 - sin(6.283185307179586 * (double)uf)),
                                      fabs((double)c32 - cos(6.283185307179586 * (double)uf))) / 0x1p-23);
-        worst64 = fmax(worst64, (double)(fmaxl(fabsl((long double)s64 - sinl(two_pi * u)),
-                                               fabsl((long double)c64 - cosl(two_pi * u))) / 0x1p-52L));
+        worst64 = fmax(worst64, (double)(fmaxl(fabsl((long double)s64 - sinl(two_pi * (long double)u)),
+                                               fabsl((long double)c64 - cosl(two_pi * (long double)u))) / 0x1p-52L));
     }
     snprintf(what, sizeof what, "float32 within 1.5 ulps of 1 (worst %.3g)", worst32);
     check(worst32 <= 1.5, what, "sincos_turns");

@@ -20,9 +20,9 @@ static float xf[N];
 static void reference(const double *v, size_t n, double *mean, double *var) {
     long double s = 0, q = 0, m;
     size_t i;
-    for (i = 0; i < n; ++i) s += v[i];
+    for (i = 0; i < n; ++i) s += (long double)v[i];
     m = s / n;
-    for (i = 0; i < n; ++i) q += (v[i] - m) * (v[i] - m);
+    for (i = 0; i < n; ++i) q += ((long double)v[i] - m) * ((long double)v[i] - m);
     *mean = (double)m;
     *var = (double)(q / (n - 1));
 }

@@ -51,7 +51,7 @@
             for (j = 0; j < k; ++j) {                                                        \
                 ok_nan &= !isnan(w[j]);                                                      \
                 ok_range &= w[j] >= 0 && w[j] <= 1;                                          \
-                s += w[j];                                                                   \
+                s += (long double)w[j];                                                      \
                 if (anyinf && !(isinf(pdf[t][j]) && cnt[t][j] > 0)) ok_inf &= w[j] == 0;     \
                 if (beta == 2.0)                                                             \
                     ok_single &= MCW_FN_##tag(mcw_power_heuristic)(k, pdf[t], cnt[t], j, (T)2) == w[j]; \

@@ -681,9 +681,9 @@ static void test_working32(void) {
         double a = (i & 1) ? -(double)(t < 1.0f ? t : 0.5f) : (double)(c <= 1.0f ? c : 1.0f) - 1.0;
         double y1 = -rnd_logu(-60.0, log2(708.0)), y2 = -rnd_logu(-60.0, log2(104.0));
         long double r0 = log1pl((long double)a), r1 = expm1l((long double)y1), r2 = expl((long double)y2);
-        double e0 = a == 0.0 ? 0.0 : (double)fabsl((mcw__vm_log1p_w_f32(a) - r0) / r0);
-        double e1 = (double)fabsl((mcw__vm_expm1_w_f32(y1) - r1) / r1);
-        double e2 = (double)fabsl((mcw__vm_exp_w_f32(y2) - r2) / r2);
+        double e0 = a == 0.0 ? 0.0 : (double)fabsl(((long double)mcw__vm_log1p_w_f32(a) - r0) / r0);
+        double e1 = (double)fabsl(((long double)mcw__vm_expm1_w_f32(y1) - r1) / r1);
+        double e2 = (double)fabsl(((long double)mcw__vm_exp_w_f32(y2) - r2) / r2);
         if (e0 > worst[0]) worst[0] = e0;
         if (e1 > worst[1]) worst[1] = e1;
         if (e2 > worst[2]) worst[2] = e2;
@@ -693,8 +693,8 @@ static void test_working32(void) {
     snprintf(what, sizeof what, "max relative errors %.3g %.3g %.3g > 2^-32", worst[0], worst[1], worst[2]);
     check(worst[0] < 0x1p-32 && worst[1] < 0x1p-32 && worst[2] < 0x1p-32, what, "working f32");
     check(mcw__vm_exp_w_f32(-104.5) == 0.0 && mcw__vm_expm1_w_f32(-708.0) == -1.0 &&
-          mcw__vm_log1p_w_f32(0.0) == 0.0 && isnan(mcw__vm_log1p_w_f32(NAN)) &&
-          isnan(mcw__vm_expm1_w_f32(NAN)) && isnan(mcw__vm_exp_w_f32(NAN)),
+          mcw__vm_log1p_w_f32(0.0) == 0.0 && isnan(mcw__vm_log1p_w_f32((double)NAN)) &&
+          isnan(mcw__vm_expm1_w_f32((double)NAN)) && isnan(mcw__vm_exp_w_f32((double)NAN)),
           "edges: exp_w(-104.5) = 0, expm1_w(-708) = -1, log1p_w(0) = 0, NaN -> NaN", "working f32");
 }
 

@@ -29,7 +29,7 @@
  * unit-roughness slopes (|x|, |y| <= 5.6, x^2 + y^2 <= 62) so that D(m), and the visible
  * pdf even at wi.m = eps, stay normal numbers at every sample in float32 (e^-62 =
  * 1.2e-27).  The mass it clamps, 2 * 2^-44 = 1.1e-13, is far below any test's resolution. */
-#define MCW__BK_U_MIN MCW_R(0x1p-44)
+#define MCW__BK_U_MIN MCW_R(5.684341886080802e-14 /* 2^-44 */)
 #if MCW_PREC == 32
 #define MCW__BK_CF_TERMS 24
 #else

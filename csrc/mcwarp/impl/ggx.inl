@@ -116,7 +116,7 @@ static inline MCW_VEC3 MCW_FN(mcw__ggx_cap_normal)(MCW_VEC2 u, MCW_VEC2 alpha, M
     MCW_T ex = r > 0 ? i.x / r : MCW_R(1.0), ey = r > 0 ? i.y / r : MCW_R(0.0);
     MCW_T ai = r > 0 ? MCW_ATAN2(i.y, i.x) * MCW_INV_2PI : MCW_R(0.0);
     MCW_T w = MCW_FN(mcw__clamp01)(u.y) - (ai + MCW_R(0.5));
-    MCW_T tau = MCW_R(0x1p-10), h2, g, sn, cs, hp, hq, hx, hy, hz, mx, my, len;
+    MCW_T tau = MCW_R(0.0009765625 /* 2^-10 */), h2, g, sn, cs, hp, hq, hx, hy, hz, mx, my, len;
     w = w > MCW_R(0.5) ? w - 1 : (w < MCW_R(-0.5) ? w + 1 : w);
     MCW_FN(mcw_sincos_turns)(MCW_R(0.5) * w, &sn, &cs); /* sin, cos of d/2 */
     hz = q * opb + gap;

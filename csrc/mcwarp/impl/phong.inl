@@ -52,11 +52,12 @@ static inline double MCW_FN(mcw__phong_t)(MCW_T ux, MCW_T exponent) {
  * for float32, where the rounding of the float formula, amplified n t-fold in the
  * density, was its largest error. */
 static inline double MCW_FN(mcw__phong_omz_w)(MCW_VEC3 w) {
-    double x = w.x, y = w.y, z = w.z;
+    double x = (double)w.x, y = (double)w.y, z = (double)w.z;
     return (x * x + y * y) / (1 + z);
 }
 static inline double MCW_FN(mcw__phong_omc_w)(MCW_VEC3 w, MCW_VEC3 a) {
-    double wx = w.x, wy = w.y, wz = w.z, ax = a.x, ay = a.y, az = a.z;
+    double wx = (double)w.x, wy = (double)w.y, wz = (double)w.z;
+    double ax = (double)a.x, ay = (double)a.y, az = (double)a.z;
     double c = wx * ax + wy * ay + wz * az;
     double dx = wx - ax, dy = wy - ay, dz = wz - az;
     double cx = dy * az - dz * ay, cy = dz * ax - dx * az, cz = dx * ay - dy * ax;
@@ -130,7 +131,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_phong_lobe_axis)(MCW_VEC2 u, MCW_T e
     /* The rotation adds a few ulps of error to cos(theta) = w.axis; a sample at the rim
      * (local z ~ ulp, reachable for n < ~0.1) could land just below the horizon, where
      * the pdf is 0.  Keep local z >= 8 ulp so every sample has pdf > 0. */
-    double t = MCW_FN(mcw__phong_t)(u.x, exponent), t_max = 1 - MCW_SUPPORT_SLACK;
+    double t = MCW_FN(mcw__phong_t)(u.x, exponent), t_max = (double)(1 - MCW_SUPPORT_SLACK);
     t = t > t_max ? t_max : t;
     return MCW_FN(mcw_frame_to_world)(MCW_FN(mcw_frame_from_normal)(axis),
                                       MCW_FN(mcw__lobe_dir)(t, u.y));

@@ -55,12 +55,12 @@
 #define MCW_LDEXP ldexpf
 #define MCW_FREXP frexpf
 #define MCW_ILOGB ilogbf
-#define MCW_MIN_NORMAL 0x1p-126f
-#define MCW_EPS 0x1p-23f
-#define MCW_ONE_MINUS_EPS 0x1.fffffep-1f
-#define MCW_SQRT_MIN 0x1p-63f
+#define MCW_MIN_NORMAL 1.1754944e-38f /* 2^-126 */
+#define MCW_EPS 1.1920929e-7f /* 2^-23 */
+#define MCW_ONE_MINUS_EPS 0.99999994f /* 1 - 2^-24 */
+#define MCW_SQRT_MIN 1.0842022e-19f /* 2^-63 */
 #define MCW_U32_BITS 24
-#define MCW_U32_SCALE 0x1p-24f
+#define MCW_U32_SCALE 5.9604645e-8f /* 2^-24 */
 #elif MCW_PREC == 64
 #define MCW_T double
 #define MCW_FN(name) name##_f64
@@ -86,12 +86,12 @@
 #define MCW_LDEXP ldexp
 #define MCW_FREXP frexp
 #define MCW_ILOGB ilogb
-#define MCW_MIN_NORMAL 0x1p-1022
-#define MCW_EPS 0x1p-52
-#define MCW_ONE_MINUS_EPS 0x1.fffffffffffffp-1
-#define MCW_SQRT_MIN 0x1p-511
+#define MCW_MIN_NORMAL 2.2250738585072014e-308 /* 2^-1022 */
+#define MCW_EPS 2.220446049250313e-16 /* 2^-52 */
+#define MCW_ONE_MINUS_EPS 0.9999999999999999 /* 1 - 2^-53 */
+#define MCW_SQRT_MIN 1.4916681462400413e-154 /* 2^-511 */
 #define MCW_U32_BITS 32
-#define MCW_U32_SCALE 0x1p-32
+#define MCW_U32_SCALE 2.3283064365386963e-10 /* 2^-32 */
 #else
 #error "MCW_PREC must be 32 or 64"
 #endif

@@ -42,7 +42,7 @@
  * u / (2 pi) = 2^-124.65, the line's 2^-118.32 (FLT_MIN = 2^-126).  Largest radius of
  * square_to_std_normal: sqrt(2 * 122 ln 2) = 13.0049; lowest x of interval_to_std_normal:
  * -12.7353. */
-#define MCW__NORMAL_U_MIN MCW_R(0x1p-122)
+#define MCW__NORMAL_U_MIN MCW_R(1.88079096131566e-37 /* 2^-122 */)
 
 /* ------------------------------------------------------------------ invariant checks */
 
@@ -298,7 +298,7 @@ static inline MCW_VEC2 MCW_FN(mcw_bilinear_to_square)(MCW_VEC2 p, MCW_VEC4 corne
     MCW_T uc = MCW_FN(mcw__linear_cdf)(p.x, row);
     MCW_T uf = MCW_FN(mcw__clamp_open)(p.x < 0 ? MCW_R(0.0) : p.x);
     /* both evaluated and selected (no branch: the batch loop vectorises) */
-    MCW_T ux = row.x == row.x ? uc : ((c.x == c.x) & (y == y) ? uf : MCW_NAN);
+    MCW_T ux = row.x == row.x ? uc : (((c.x == c.x) & (y == y)) ? uf : MCW_NAN);
     return MCW_FN(mcw_make_vec2)(ux, uy);
 }
 

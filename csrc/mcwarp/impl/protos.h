@@ -59,6 +59,12 @@ MCW__MULTIJITTER_PROTOS
 
 MCW__ESTIMATOR_PROTOS_ONCE
 
+/** The library's version, "MAJOR.MINOR.PATCH" (MCW_VERSION_STRING when it was compiled). */
+const char *mcw_version(void);
+/** A sentence explaining a status code (mcwarp/status.h): for MCW_ERR_PARAM - id it names
+ *  parameter id and its valid range.  Unknown codes get a generic sentence; never NULL. */
+const char *mcw_status_string(int status);
+
 /** Seed a generator (the compiled twin of the inline mcw_pcg32_seed). */
 void mcw_pcg32_init(mcw_pcg32 *rng, uint64_t seed, uint64_t stream);
 

@@ -97,15 +97,15 @@
  */
 
 #if MCW_PREC == 32
-#define MCW__RECT_CONV 0x1p-14f      /* Halley: stop when the step is below this of d */
-#define MCW__RECT_Z_MIN 0x1p-55f     /* smallest height z0 (coordinates scaled to <= 1) */
-#define MCW__RECT_OMEGA_MIN 0x1p-100f /* smallest solid angle: 2^23 ulps above underflow */
-#define MCW__RECT_FLOOR 0x1p-60f
+#define MCW__RECT_CONV 6.1035156e-5f /* 2^-14; Halley: stop when the step is below this of d */
+#define MCW__RECT_Z_MIN 2.7755576e-17f /* 2^-55; smallest height z0 (coordinates scaled to <= 1) */
+#define MCW__RECT_OMEGA_MIN 7.888609e-31f /* 2^-100; smallest solid angle: 2^23 ulps above underflow */
+#define MCW__RECT_FLOOR 8.6736174e-19f /* 2^-60 */
 #else
-#define MCW__RECT_CONV 0x1p-28
-#define MCW__RECT_Z_MIN 0x1p-503
-#define MCW__RECT_OMEGA_MIN 0x1p-967
-#define MCW__RECT_FLOOR 0x1p-510
+#define MCW__RECT_CONV 3.725290298461914e-9 /* 2^-28 */
+#define MCW__RECT_Z_MIN 3.818670454374506e-152 /* 2^-503 */
+#define MCW__RECT_OMEGA_MIN 8.016673440035891e-292 /* 2^-967 */
+#define MCW__RECT_FLOOR 2.983336292480083e-154 /* 2^-510 */
 #endif
 #ifndef MCW__RECT_MAXIT
 #define MCW__RECT_MAXIT 24 /* residual evaluations per sample, at most */
@@ -288,7 +288,7 @@ static inline int MCW_FN(mcw__rect_unit_scale)(MCW_VEC3 *v, int *k) {
 static inline int MCW_FN(mcw_spherical_rectangle_setup)(MCW_VEC3 corner, MCW_VEC3 edge_x,
                                                         MCW_VEC3 edge_y,
                                                         MCW_FN(mcw_spherical_rectangle) *out) {
-    const int refused = MCW_ERR_PARAM - MCW__PID_rectangle;
+    const int refused = (int)MCW_ERR_PARAM - (int)MCW__PID_rectangle;
     MCW_FN(mcw_spherical_rectangle) r;
     MCW_T v[9], m = 0, scale, t[24], c, exx, eyy, exy, lx, wy, nn, h, x0, x1, y0, y1, z0, e[4];
     MCW_VEC3 s, ex, ey, nh;
@@ -433,7 +433,7 @@ static inline MCW_T MCW_FN(mcw__rect_cdf_hi)(const MCW_FN(mcw_spherical_rectangl
 /* asinh(t) for any finite t (log1p form; log(2 |t|) beyond 2^20). */
 static inline MCW_T MCW_FN(mcw__rect_asinh)(MCW_T t) {
     MCW_T a = MCW_FABS(t);
-    MCW_T s = a > MCW_R(0x1p20) ? MCW_LOG(a) + MCW_R(0.693147180559945309417)
+    MCW_T s = a > MCW_R(1048576.0 /* 2^20 */) ? MCW_LOG(a) + MCW_R(0.693147180559945309417)
                                 : MCW_LOG1P(a + a * a / (1 + MCW_SQRT(1 + a * a)));
     return MCW_COPYSIGN(s, t);
 }

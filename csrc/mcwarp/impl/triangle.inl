@@ -261,7 +261,7 @@ static inline int MCW_FN(mcw_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 
         out->p0 = out->p1 = out->p2 = out->e1 = out->e2 = nan3;
         out->g0 = out->g1 = out->g2 = out->normal = nan3;
         out->inv_area = out->tol = out->tol_b0 = out->tol_b1 = out->tol_b2 = MCW_NAN;
-        return MCW_ERR_PARAM - MCW__PID_vertices;
+        return (int)MCW_ERR_PARAM - (int)MCW__PID_vertices;
     }
     big = MCW_FN(mcw__max_abs3)(p1) > big ? MCW_FN(mcw__max_abs3)(p1) : big;
     big = MCW_FN(mcw__max_abs3)(p2) > big ? MCW_FN(mcw__max_abs3)(p2) : big;
@@ -592,7 +592,7 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
             out->tan_b[k] = out->across_b[k] = nan3;
             out->sin_v[k] = out->cos_v[k] = out->kt[k] = out->angle_v[k] = MCW_NAN;
         }
-        return MCW_ERR_PARAM - MCW__PID_triangle;
+        return (int)MCW_ERR_PARAM - (int)MCW__PID_triangle;
     }
     return MCW_OK;
 }
