@@ -175,3 +175,73 @@ vecreport:
 
 accuracy: $(VENV)/.built
 	$(PY) -m mcwarp.accuracy
+
+# ---- `make install PREFIX=... [DESTDIR=...]` / `make uninstall` --------------------------
+# Installs the headers (include/mcwarp/, impl/ too), the static library and a versioned
+# shared library of the selected MODULES (libmcwarp.so -> .so.MAJOR -> .so.MAJOR.MINOR.PATCH,
+# soname libmcwarp.so.MAJOR), lib/pkgconfig/mcwarp.pc and a CMake package
+# (lib/cmake/mcwarp: find_package(mcwarp CONFIG) gives mcwarp::mcwarp and mcwarp::headers).
+# The version is read from csrc/mcwarp/common.h (MCW_VERSION_*), its one source.
+PREFIX ?= /usr/local
+DESTDIR ?=
+LIBDIR ?= $(PREFIX)/lib
+INCLUDEDIR ?= $(PREFIX)/include
+mcw_version_part = $(shell sed -n 's/^\#define MCW_VERSION_$(1) \([0-9][0-9]*\)$$/\1/p' csrc/mcwarp/common.h)
+VERSION_MAJOR := $(call mcw_version_part,MAJOR)
+VERSION_MINOR := $(call mcw_version_part,MINOR)
+VERSION_PATCH := $(call mcw_version_part,PATCH)
+VERSION := $(VERSION_MAJOR).$(VERSION_MINOR).$(VERSION_PATCH)
+SONAME := libmcwarp.so.$(VERSION_MAJOR)
+SHLIB := $(BUILD)/shared/libmcwarp.so.$(VERSION)
+# The module list a build was made from, rewritten only when it changes, so that a build
+# for other MODULES is redone (the static library's objects too).
+MODULES_STAMP := $(BUILD)/modules.stamp
+PUBLIC_HEADERS := $(wildcard csrc/mcwarp/*.h)
+IMPL_HEADERS := $(wildcard csrc/mcwarp/impl/*.h csrc/mcwarp/impl/*.inl)
+INSTALLED := $(PUBLIC_HEADERS:csrc/%=$(INCLUDEDIR)/%) $(IMPL_HEADERS:csrc/%=$(INCLUDEDIR)/%) \
+	$(LIBDIR)/libmcwarp.a $(LIBDIR)/libmcwarp.so.$(VERSION) $(LIBDIR)/$(SONAME) $(LIBDIR)/libmcwarp.so \
+	$(LIBDIR)/pkgconfig/mcwarp.pc $(LIBDIR)/cmake/mcwarp/mcwarpConfig.cmake \
+	$(LIBDIR)/cmake/mcwarp/mcwarpConfigVersion.cmake
+# Substitutes the @...@ fields of the templates in csrc/pkgconfig and csrc/cmake.
+CONFIGURE = sed -e 's|@VERSION@|$(VERSION)|g' -e 's|@VERSION_MAJOR@|$(VERSION_MAJOR)|g' \
+	-e 's|@VERSION_MINOR@|$(VERSION_MINOR)|g' -e 's|@VERSION_PATCH@|$(VERSION_PATCH)|g' \
+	-e 's|@PREFIX@|$(PREFIX)|g' -e 's|@LIBDIR@|$(LIBDIR)|g' -e 's|@INCLUDEDIR@|$(INCLUDEDIR)|g' \
+	-e 's|@SONAME@|$(SONAME)|g' -e 's|@MODULES@|$(strip $(MODULES))|g'
+
+.PHONY: shared install uninstall test-install FORCE
+FORCE:
+$(MODULES_STAMP): FORCE
+	@mkdir -p $(@D)
+	@echo '$(strip $(MODULES))' | cmp -s - $@ || echo '$(strip $(MODULES))' > $@
+$(BUILD)/libmcwarp.a: $(MODULES_STAMP)
+
+shared: $(SHLIB)
+$(SHLIB): $(HEADERS) $(MODULES:%=csrc/%.c) csrc/registry.c $(MODULES_STAMP)
+	@mkdir -p $(BUILD)/shared/obj
+	@rm -f $(BUILD)/shared/obj/*.o
+	for m in $(MODULES) registry; do \
+	  $(CC) $(CWARN) $(CFLAGS_FP) -fPIC $(SELECT) -Icsrc -c csrc/$$m.c -o $(BUILD)/shared/obj/$$m.o || exit 1; \
+	done
+	$(CC) -shared -Wl,-soname,$(SONAME) $(BUILD)/shared/obj/*.o -lm -o $@
+
+install: $(BUILD)/libmcwarp.a $(SHLIB)
+	install -d $(DESTDIR)$(INCLUDEDIR)/mcwarp/impl $(DESTDIR)$(LIBDIR)/pkgconfig $(DESTDIR)$(LIBDIR)/cmake/mcwarp
+	install -m 644 $(PUBLIC_HEADERS) $(DESTDIR)$(INCLUDEDIR)/mcwarp/
+	install -m 644 $(IMPL_HEADERS) $(DESTDIR)$(INCLUDEDIR)/mcwarp/impl/
+	install -m 644 $(BUILD)/libmcwarp.a $(DESTDIR)$(LIBDIR)/libmcwarp.a
+	install -m 755 $(SHLIB) $(DESTDIR)$(LIBDIR)/libmcwarp.so.$(VERSION)
+	ln -sf libmcwarp.so.$(VERSION) $(DESTDIR)$(LIBDIR)/$(SONAME)
+	ln -sf $(SONAME) $(DESTDIR)$(LIBDIR)/libmcwarp.so
+	$(CONFIGURE) csrc/pkgconfig/mcwarp.pc.in > $(DESTDIR)$(LIBDIR)/pkgconfig/mcwarp.pc
+	$(CONFIGURE) csrc/cmake/mcwarpConfig.cmake.in > $(DESTDIR)$(LIBDIR)/cmake/mcwarp/mcwarpConfig.cmake
+	$(CONFIGURE) csrc/cmake/mcwarpConfigVersion.cmake.in > $(DESTDIR)$(LIBDIR)/cmake/mcwarp/mcwarpConfigVersion.cmake
+
+# Removes exactly the files install writes, then mcwarp's own directories if empty.
+uninstall:
+	rm -f $(addprefix $(DESTDIR),$(INSTALLED))
+	-rmdir $(DESTDIR)$(INCLUDEDIR)/mcwarp/impl $(DESTDIR)$(INCLUDEDIR)/mcwarp $(DESTDIR)$(LIBDIR)/cmake/mcwarp 2>/dev/null
+
+# Installs into a temporary prefix and builds a program against it by pkg-config, by CMake
+# and by -I csrc, as C99, C11, C++11 and C++17 (tests/test_install.py).
+test-install: $(VENV)/.deps
+	$(PY) -m pytest -q tests/test_install.py

@@ -76,5 +76,5 @@ def test_parameters_have_ranges_and_ids():
 
 def test_version_matches_c_header():
     common = open(os.path.join(ROOT, "csrc", "mcwarp", "common.h")).read()
-    parts = [re.search(rf"MCWARP_VERSION_{k} (\d+)", common).group(1) for k in ("MAJOR", "MINOR", "PATCH")]
+    parts = [re.search(rf"#define MCW_VERSION_{k} (\d+)", common).group(1) for k in ("MAJOR", "MINOR", "PATCH")]
     assert mcwarp.__version__ == ".".join(parts)

@@ -17,6 +17,7 @@ True
 (chi-square, pdf integrals, round trips) and ``mcwarp.report`` measures error
 against run time.
 """
+from ._mcwarp import ffi as _ffi, lib as _lib
 from ._core import FUNCTIONS, PARAMS, REGISTRY, Function, Param, Warp, exported_functions
 from .frame import frame_to_local, frame_to_world
 from .isa import isa, isa_levels, set_isa
@@ -27,7 +28,9 @@ from .pointsets import (halton, jittered_2d, latin_hypercube, sample_uniform_dis
                         stratified_1d)
 from .tabulated import AliasTable, Distribution1D, Distribution1DLinear, Distribution2D
 
-__version__ = "0.1.0"
+#: The C library's version (MCW_VERSION_STRING of csrc/mcwarp/common.h, its one source).
+__version__ = _ffi.string(_lib.mcw_version()).decode()
+del _ffi, _lib
 
 globals().update(exported_functions())
 

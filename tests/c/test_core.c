@@ -8,6 +8,7 @@
  * reference stream, the point sets' stratification, and the rejection sampler.
  * Prints one line per failure and a closing "N passed, N failed" line.
  */
+#include <limits.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -474,6 +475,45 @@ static void test_sincos_turns(void) {
     check(worst64 <= 1.5, what, "sincos_turns");
 }
 
+/* mcw_version is the header's version; mcw_status_string explains every status of
+ * mcwarp/status.h, names the parameter of each parameter error (with its valid range),
+ * and gives a generic sentence, never NULL, for any other code. */
+static void test_version_and_status_strings(void) {
+    static const int known[] = {MCW_OK, MCW_ERR_NULL, MCW_ERR_SIZE, MCW_ERR_INPUT, MCW_ERR_WEIGHTS,
+                                MCW_ERR_ZERO_SUM, MCW_ERR_RANGE, MCW_ERR_TABLE, MCW_ERR_UNSUPPORTED};
+    static const int unknown[] = {1, 42, -9, -12, -15, MCW_ERR_PARAM + 1, -1000000, INT_MIN, INT_MAX};
+    const char *generic = mcw_status_string(INT_MIN);
+    const size_t nk = sizeof known / sizeof known[0];
+    char expect[64];
+    size_t i, j;
+    sprintf(expect, "%d.%d.%d", MCW_VERSION_MAJOR, MCW_VERSION_MINOR, MCW_VERSION_PATCH);
+    check(strcmp(mcw_version(), MCW_VERSION_STRING) == 0 && strcmp(mcw_version(), expect) == 0,
+          "mcw_version() == MCW_VERSION_STRING == MAJOR.MINOR.PATCH", "version");
+    check(MCW_VERSION == MCW_VERSION_MAJOR * 10000 + MCW_VERSION_MINOR * 100 + MCW_VERSION_PATCH &&
+              MCWARP_VERSION_MAJOR == MCW_VERSION_MAJOR && MCWARP_VERSION_MINOR == MCW_VERSION_MINOR &&
+              MCWARP_VERSION_PATCH == MCW_VERSION_PATCH,
+          "MCW_VERSION and the MCWARP_VERSION_* aliases", "version");
+    check(generic != NULL && strstr(generic, "unknown") != NULL, "generic string for unknown codes", "status");
+    for (i = 0; i < nk; ++i) {
+        const char *s = mcw_status_string(known[i]);
+        check(s != NULL && strlen(s) > 6 && s != generic, "every status has its own sentence", "status");
+        for (j = 0; j < i; ++j)
+            check(s != NULL && strcmp(s, mcw_status_string(known[j])) != 0, "sentences differ", "status");
+    }
+    for (i = 0; i < mcw_param_count(); ++i) {
+        const mcw_param_info *p = mcw_param_get(i);
+        const char *s = mcw_status_string(MCW_ERR_PARAM - p->id);
+        char quoted[64];
+        sprintf(quoted, "'%s'", p->name);
+        check(s != NULL && s != generic && strstr(s, quoted) != NULL && strstr(s, p->range) != NULL,
+              "a parameter error names its parameter and range", p->name);
+    }
+    for (i = 0; i < sizeof unknown / sizeof unknown[0]; ++i)
+        check(mcw_status_string(unknown[i]) == generic, "unknown codes get the generic string", "status");
+    check(mcw_status_string(MCW_ERR_PARAM - (int)mcw_param_count()) == generic,
+          "a parameter id past the table is unknown", "status");
+}
+
 int main(void) {
     make_inputs();
     MCW_REGISTRY(RUN_ENTRY)
@@ -485,6 +525,7 @@ int main(void) {
     test_sincos_turns();
     test_functions_f32();
     test_functions_f64();
+    test_version_and_status_strings();
     check(mcw_function_get(mcw_function_count()) == NULL, "function table bounds", "registry");
     check(mcw_registry_size() > 0 && mcw_registry_get(mcw_registry_size()) == NULL,
           "registry table size and bounds", "registry");
