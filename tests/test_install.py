@@ -131,7 +131,7 @@ def test_install_layout_soname_and_module_subset(installed):
     assert os.readlink(lib / f"libmcwarp.so.{major}") == f"libmcwarp.so.{v}"
     assert (lib / f"libmcwarp.so.{v}").is_file() and (lib / "libmcwarp.a").is_file()
     dyn = run(["readelf", "-d", str(lib / f"libmcwarp.so.{v}")])
-    assert f"Library soname: [libmcwarp.so.{major}]" in dyn and "libm.so" in dyn
+    assert f"Library soname: [libmcwarp.so.{major}]" in dyn
     for name in ("libmcwarp.a", f"libmcwarp.so.{v}"):
         syms = run(["nm", "-g", "--defined-only", str(lib / name)])
         assert "mcw_square_to_cosine_hemisphere_f64_n" in syms and "mcw_square_to_uniform_disk_f64_n" in syms

@@ -12,12 +12,5 @@
 #define MCWARP_BATCH_H
 
 #include "mcwarp/common.h"
-#include "mcwarp/impl/protos.h"
-#ifdef __cplusplus
-extern "C" {
-#endif
-
-#ifdef __cplusplus
-}
-#endif
+#include "mcwarp/impl/protos.h" /* the declarations, in extern "C" for C++ */
 #endif /* MCWARP_BATCH_H */

@@ -15,6 +15,11 @@
 #include "mcwarp/impl/estimator_protos.h"
 #include "mcwarp/impl/multijitter_protos.h"
 
+/* C linkage for C++ callers (the cffi build sees no __cplusplus). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** Instruction-set levels of the batch kernels.  Every level computes the same bits; a
  *  level is only faster.  The level in use is chosen once per process, at the first
  *  batch call: the environment variable MCWARP_ISA (portable, sse2 (= portable), avx2 or
@@ -80,5 +85,9 @@ const mcw_function_entry *mcw_function_get(size_t i);
 /** The shape parameters (MCW_PARAMS): mcw_param_get(i) for i < mcw_param_count(). */
 size_t mcw_param_count(void);
 const mcw_param_info *mcw_param_get(size_t i);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* MCWARP_PROTOS_H */
