@@ -342,7 +342,9 @@ static inline MCW_T MCW_FN(mcw_atan2)(MCW_T y, MCW_T x) {
     res = bh + sgn * (ah + p);
 #endif
     res = copysign(res, yd);
-    res = ((xd != xd) | (yd != yd)) ? xd + yd : res;
+    /* a NaN argument gives that NaN (x's if both are): not xd + yd, whose operands a
+     * compiler may swap in one loop and not another, giving the other payload */
+    res = xd != xd ? xd + xd : (yd != yd ? yd + yd : res);
     return (MCW_T)res;
 }
 
