@@ -243,5 +243,5 @@ uninstall:
 
 # Installs into a temporary prefix and builds a program against it by pkg-config, by CMake
 # and by -I csrc, as C99, C11, C++11 and C++17 (tests/test_install.py).
-test-install: $(VENV)/.deps
+test-install: $(VENV)/.built
 	$(PY) -m pytest -q tests/test_install.py
