@@ -8,6 +8,7 @@
  * reference stream, the point sets' stratification, and the rejection sampler.
  * Prints one line per failure and a closing "N passed, N failed" line.
  */
+#include <limits.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -45,8 +46,8 @@ static void make_inputs(void) {
     int i;
     mcw_pcg32_seed(&rng, 20261213u, 7u);
     for (i = 0; i < NRAND; ++i) {
-        u_all[i][0] = mcw_pcg32_next_f32(&rng);
-        u_all[i][1] = mcw_pcg32_next_f32(&rng);
+        u_all[i][0] = (double)mcw_pcg32_next_f32(&rng);
+        u_all[i][1] = (double)mcw_pcg32_next_f32(&rng);
     }
     for (i = 0; i < NEDGE; ++i) {
         u_all[NRAND + i][0] = edge[i / 5];
@@ -130,9 +131,9 @@ static results res32, res64;
 #define BARG(name, size) , PVAL_##size(name##_tb)
 
 /* Store helpers to widen results. */
-#define WIDEN_1(dst, v) ((dst)[0] = (v), (dst)[1] = 0, (dst)[2] = 0)
-#define WIDEN_2(dst, v) ((dst)[0] = (v).x, (dst)[1] = (v).y, (dst)[2] = 0)
-#define WIDEN_3(dst, v) ((dst)[0] = (v).x, (dst)[1] = (v).y, (dst)[2] = (v).z)
+#define WIDEN_1(dst, v) ((dst)[0] = (double)(v), (dst)[1] = 0, (dst)[2] = 0)
+#define WIDEN_2(dst, v) ((dst)[0] = (double)(v).x, (dst)[1] = (double)(v).y, (dst)[2] = 0)
+#define WIDEN_3(dst, v) ((dst)[0] = (double)(v).x, (dst)[1] = (double)(v).y, (dst)[2] = (double)(v).z)
 
 #define TEST_ENTRY(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc, ref)  \
     static void MCW_FN(test_##stem)(results *r) {                                            \
@@ -166,7 +167,7 @@ static results res32, res64;
             finite &= MCW__CATT(MCW__BADX_, dout)(y) == 0 && isfinite(q);                    \
             positive &= q > 0;                                                               \
             MCW__CATT(WIDEN_, dout)(r->fwd[i], y);                                           \
-            r->pdf[i] = q;                                                                   \
+            r->pdf[i] = (double)q;                                                           \
             MCW__CATT(WIDEN_, din)(wb, back);                                                \
             for (k = 0; k < din; ++k) {                                                      \
                 r->inv[i][k] = wb[k];                                                        \
@@ -465,13 +466,52 @@ static void test_sincos_turns(void) {
         mcw_sincos_turns_f64(u, &s64, &c64);
         worst32 = fmax(worst32, fmax(fabs((double)s32 - sin(6.283185307179586 * (double)uf)),
                                      fabs((double)c32 - cos(6.283185307179586 * (double)uf))) / 0x1p-23);
-        worst64 = fmax(worst64, (double)(fmaxl(fabsl((long double)s64 - sinl(two_pi * u)),
-                                               fabsl((long double)c64 - cosl(two_pi * u))) / 0x1p-52L));
+        worst64 = fmax(worst64, (double)(fmaxl(fabsl((long double)s64 - sinl(two_pi * (long double)u)),
+                                               fabsl((long double)c64 - cosl(two_pi * (long double)u))) / 0x1p-52L));
     }
     snprintf(what, sizeof what, "float32 within 1.5 ulps of 1 (worst %.3g)", worst32);
     check(worst32 <= 1.5, what, "sincos_turns");
     snprintf(what, sizeof what, "float64 within 1.5 ulps of 1 (worst %.3g)", worst64);
     check(worst64 <= 1.5, what, "sincos_turns");
+}
+
+/* mcw_version is the header's version; mcw_status_string explains every status of
+ * mcwarp/status.h, names the parameter of each parameter error (with its valid range),
+ * and gives a generic sentence, never NULL, for any other code. */
+static void test_version_and_status_strings(void) {
+    static const int known[] = {MCW_OK, MCW_ERR_NULL, MCW_ERR_SIZE, MCW_ERR_INPUT, MCW_ERR_WEIGHTS,
+                                MCW_ERR_ZERO_SUM, MCW_ERR_RANGE, MCW_ERR_TABLE, MCW_ERR_UNSUPPORTED};
+    static const int unknown[] = {1, 42, -9, -12, -15, MCW_ERR_PARAM + 1, -1000000, INT_MIN, INT_MAX};
+    const char *generic = mcw_status_string(INT_MIN);
+    const size_t nk = sizeof known / sizeof known[0];
+    char expect[64];
+    size_t i, j;
+    sprintf(expect, "%d.%d.%d", MCW_VERSION_MAJOR, MCW_VERSION_MINOR, MCW_VERSION_PATCH);
+    check(strcmp(mcw_version(), MCW_VERSION_STRING) == 0 && strcmp(mcw_version(), expect) == 0,
+          "mcw_version() == MCW_VERSION_STRING == MAJOR.MINOR.PATCH", "version");
+    check(MCW_VERSION == MCW_VERSION_MAJOR * 10000 + MCW_VERSION_MINOR * 100 + MCW_VERSION_PATCH &&
+              MCWARP_VERSION_MAJOR == MCW_VERSION_MAJOR && MCWARP_VERSION_MINOR == MCW_VERSION_MINOR &&
+              MCWARP_VERSION_PATCH == MCW_VERSION_PATCH,
+          "MCW_VERSION and the MCWARP_VERSION_* aliases", "version");
+    check(generic != NULL && strstr(generic, "unknown") != NULL, "generic string for unknown codes", "status");
+    for (i = 0; i < nk; ++i) {
+        const char *s = mcw_status_string(known[i]);
+        check(s != NULL && strlen(s) > 6 && s != generic, "every status has its own sentence", "status");
+        for (j = 0; j < i; ++j)
+            check(s != NULL && strcmp(s, mcw_status_string(known[j])) != 0, "sentences differ", "status");
+    }
+    for (i = 0; i < mcw_param_count(); ++i) {
+        const mcw_param_info *p = mcw_param_get(i);
+        const char *s = mcw_status_string(MCW_ERR_PARAM - p->id);
+        char quoted[64];
+        sprintf(quoted, "'%s'", p->name);
+        check(s != NULL && s != generic && strstr(s, quoted) != NULL && strstr(s, p->range) != NULL,
+              "a parameter error names its parameter and range", p->name);
+    }
+    for (i = 0; i < sizeof unknown / sizeof unknown[0]; ++i)
+        check(mcw_status_string(unknown[i]) == generic, "unknown codes get the generic string", "status");
+    check(mcw_status_string(MCW_ERR_PARAM - (int)mcw_param_count()) == generic,
+          "a parameter id past the table is unknown", "status");
 }
 
 int main(void) {
@@ -485,6 +525,7 @@ int main(void) {
     test_sincos_turns();
     test_functions_f32();
     test_functions_f64();
+    test_version_and_status_strings();
     check(mcw_function_get(mcw_function_count()) == NULL, "function table bounds", "registry");
     check(mcw_registry_size() > 0 && mcw_registry_get(mcw_registry_size()) == NULL,
           "registry table size and bounds", "registry");

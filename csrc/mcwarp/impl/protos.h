@@ -15,6 +15,11 @@
 #include "mcwarp/impl/estimator_protos.h"
 #include "mcwarp/impl/multijitter_protos.h"
 
+/* C linkage for C++ callers (the cffi build sees no __cplusplus). */
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /** Instruction-set levels of the batch kernels.  Every level computes the same bits; a
  *  level is only faster.  The level in use is chosen once per process, at the first
  *  batch call: the environment variable MCWARP_ISA (portable, sse2 (= portable), avx2 or
@@ -63,6 +68,12 @@ MCW__MULTIJITTER_PROTOS
 
 MCW__ESTIMATOR_PROTOS_ONCE
 
+/** The library's version, "MAJOR.MINOR.PATCH" (MCW_VERSION_STRING when it was compiled). */
+const char *mcw_version(void);
+/** A sentence explaining a status code (mcwarp/status.h): for MCW_ERR_PARAM - id it names
+ *  parameter id and its valid range.  Unknown codes get a generic sentence; never NULL. */
+const char *mcw_status_string(int status);
+
 /** Seed a generator (the compiled twin of the inline mcw_pcg32_seed). */
 void mcw_pcg32_init(mcw_pcg32 *rng, uint64_t seed, uint64_t stream);
 
@@ -78,5 +89,9 @@ const mcw_function_entry *mcw_function_get(size_t i);
 /** The shape parameters (MCW_PARAMS): mcw_param_get(i) for i < mcw_param_count(). */
 size_t mcw_param_count(void);
 const mcw_param_info *mcw_param_get(size_t i);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif /* MCWARP_PROTOS_H */
