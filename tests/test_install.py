@@ -20,6 +20,10 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 CSRC = os.path.join(ROOT, "csrc")
 MODULES = "cosine disk"  # a subset: the installed library must hold just these
 NEEDS = [t for t in ("make", "cc", "c++", "pkg-config", "cmake") if shutil.which(t) is None]
+# A user's machine without these tools skips the file; CI (.ci/run sets MCWARP_CI=1 and
+# installs them) must run it, so there a missing tool is a failure, not a skip.
+if NEEDS and os.environ.get("MCWARP_CI"):
+    raise RuntimeError(f"tests/test_install.py needs {NEEDS} in CI (.ci/run installs them)")
 pytestmark = pytest.mark.skipif(bool(NEEDS), reason=f"missing tools: {NEEDS}")
 
 PROGRAM = r"""

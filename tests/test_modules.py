@@ -157,19 +157,15 @@ def _tree_compiles(cc):
 @pytest.mark.parametrize("impl", [False, True])
 def test_amalgamation_compiles_alone(amalgamation, impl):
     """C99 and every warning an error, included twice in one TU, with and without the
-    implementation; with clang too where installed.  A compiler that rejects the source
-    tree's own headers (clang 14 before issue 10 item 1 fixes them) must reject the
-    amalgamation in the same way: it is the same text."""
+    implementation; with clang too where installed (the tree's headers compile under both,
+    tests/test_install.py and `make test-c CC=clang`, so both must accept it)."""
     src = '#include "mcwarp.h"\n#include "mcwarp.h"\nint main(void) { return 0; }\n'
-    assert _tree_compiles(CC), f"{CC} rejects the source tree's headers"
     for cc in _compilers():
+        assert _tree_compiles(cc), f"{cc} rejects the source tree's headers"
         r = subprocess.run([cc, *CWARN, "-O0", *(["-DMCWARP_IMPLEMENTATION"] if impl else []),
                             "-I", str(amalgamation), "-x", "c", "-", "-lm",
                             "-o", str(amalgamation / "alone")],
                            input=src, capture_output=True, text=True)
-        if not _tree_compiles(cc):
-            assert r.returncode != 0, f"{cc} accepts the amalgamation but not the tree's headers"
-            continue
         assert r.returncode == 0, (cc, r.stderr[:2000])
         syms = _defined(str(amalgamation / "alone"))
         kernels = {s for s in syms if s.startswith("mcw_") and s.endswith("_n")}
