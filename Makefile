@@ -44,8 +44,9 @@ test: test-c test-py
 test-py: $(VENV)/.built
 	$(PY) -m pytest -q --durations=15 tests
 
-test-c: $(BUILD)/test_core test-headers test-select $(NONWARP_TESTS:%=$(BUILD)/test_%)
+test-c: $(BUILD)/test_core test-headers test-select $(NONWARP_TESTS:%=$(BUILD)/test_%) $(BUILD)/test_threads
 	./$(BUILD)/test_core
+	./$(BUILD)/test_threads
 	for t in $(NONWARP_TESTS); do ./$(BUILD)/test_$$t || exit 1; done
 
 # Every module compiled once (all modules, no selection) and shared by the C tests.
@@ -59,6 +60,10 @@ $(BUILD)/all/libmcwarp.a: $(ALL_OBJ)
 
 $(BUILD)/test_core: tests/c/test_core.c tests/c/check.h $(BUILD)/all/libmcwarp.a $(HEADERS)
 	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc tests/c/test_core.c $(BUILD)/all/libmcwarp.a -lm -o $@
+
+# Concurrent batch calls (pthreads) == a serial run, bit for bit (tests/c/test_threads.c).
+$(BUILD)/test_threads: tests/c/test_threads.c tests/c/check.h $(BUILD)/all/libmcwarp.a $(HEADERS)
+	$(CC) $(CWARN) $(CFLAGS_FP) -pthread -Icsrc tests/c/test_threads.c $(BUILD)/all/libmcwarp.a -lm -o $@
 
 # The C tests of NONWARP_TESTS, one program each.
 $(NONWARP_TESTS:%=$(BUILD)/test_%): $(BUILD)/test_%: tests/c/test_%.c tests/c/check.h $(BUILD)/all/libmcwarp.a $(HEADERS)
