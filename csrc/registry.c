@@ -164,6 +164,8 @@ int mcw__isa_level(void) {
 
 int mcw_isa_get(void) { return mcw__isa_level(); }
 
+double mcw_unit_tolerance(void) { return MCW_UNIT_TOLERANCE; }
+
 int mcw_isa_set(int level) {
     if (!(level >= 0 && level < MCW_ISA_COUNT) || !mcw_isa_supported(level))
         return MCW_ERR_UNSUPPORTED;

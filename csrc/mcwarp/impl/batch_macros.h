@@ -8,7 +8,8 @@
  * vector parameters (2, 3, 4 or 9 values) as a pointer.  The return value is an mcw_status:
  * parameters are checked first (nothing is written if one is out of range), then the
  * pointers; every output is then written, and MCW_ERR_INPUT reports that some input
- * was non-finite (or outside [0, 1] for a forward map).
+ * was non-finite (or outside [0, 1] for a forward map, or, for the pdf and inverse of a
+ * warp whose points are directions, not a unit vector: | |w|^2 - 1 | > 2^-10).
  */
 #ifndef MCWARP_BATCH_MACROS_H
 #define MCWARP_BATCH_MACROS_H
@@ -33,6 +34,21 @@
 #define MCW__BADX_1 MCW_FN(mcw__bad_x1)
 #define MCW__BADX_2 MCW_FN(mcw__bad_x2)
 #define MCW__BADX_3 MCW_FN(mcw__bad_x3)
+/* Points of a warp's pdf and inverse, by the registry's domain: directions (sphere,
+ * hemisphere) must also be unit vectors (mcw__bad_dir3, impl/common.inl). */
+#define MCW__BADD_3 MCW_FN(mcw__bad_dir3)
+#define MCW__BADP_sphere MCW__BADD_
+#define MCW__BADP_hemisphere MCW__BADD_
+#define MCW__BADP_interval MCW__BADX_
+#define MCW__BADP_symmetric_interval MCW__BADX_
+#define MCW__BADP_half_line MCW__BADX_
+#define MCW__BADP_line MCW__BADX_
+#define MCW__BADP_square MCW__BADX_
+#define MCW__BADP_symmetric_square MCW__BADX_
+#define MCW__BADP_plane MCW__BADX_
+#define MCW__BADP_disk MCW__BADX_
+#define MCW__BADP_triangle MCW__BADX_
+#define MCW__BADP_triangle_3d MCW__BADX_
 
 /* A parameter in a batch signature: scalars by value, vectors as const T *. */
 #define MCW__PDECL(name, size) , MCW__CAT(MCW__PDECL_, size)(name)
@@ -255,9 +271,9 @@
 #define MCW__KERNELS(stem, module, din, dout, params, has_inv, inverse, measure, domain, doc, ref) \
     MCW__KERNEL(MCW_FN_N(mcw_##stem), din, dout, params, MCW_FN(mcw_##stem), MCW__BADU_)      \
     MCW__KERNEL(MCW_FN_N(mcw_##stem##_pdf), dout, 1, params, MCW_FN(mcw_##stem##_pdf),        \
-                MCW__BADX_)                                                                  \
+                MCW__BADP_##domain)                                                          \
     MCW__CAT(MCW__IF_, has_inv)(MCW__KERNEL(MCW_FN_N(mcw_##inverse), dout, din, params,       \
-                                            MCW_FN(mcw_##inverse), MCW__BADX_))
+                                            MCW_FN(mcw_##inverse), MCW__BADP_##domain))
 
 /* Functions that are not warps (MCW_FUNCTIONS): n points in, n values out. */
 #define MCW__FPROTOS(name, module, din, params, doc, ref) MCW__PROTO(MCW_FN_N(mcw_##name), params);

@@ -228,7 +228,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_beckmann)(MCW_VEC2 u, MCW_VEC2 alpha
 static inline MCW_T MCW_FN(mcw_square_to_beckmann_pdf)(MCW_VEC3 m, MCW_VEC2 alpha) {
     /* times an invariant 1 or NaN (p * 1 is p, also -0): the batch loop vectorises */
     MCW_T ok = alpha.x > 0 && alpha.y > 0 ? MCW_R(1.0) : MCW_NAN;
-    return MCW_FN(mcw__beckmann_d)(m, alpha) * m.z * ok;
+    return MCW_FN(mcw__unit_pdf)(m, MCW_FN(mcw__beckmann_d)(m, alpha) * m.z * ok);
 }
 
 /** Inverse of mcw_square_to_beckmann, in [0, 1 - ulp]^2: u.x = -expm1(-rho^2) with
@@ -242,7 +242,7 @@ static inline MCW_VEC2 MCW_FN(mcw_beckmann_to_square)(MCW_VEC3 m, MCW_VEC2 alpha
         ux = MCW_FN(mcw__clamp_open)(-MCW_EXPM1(-(px * px + py * py)));
     }
     ux = ux * ok;
-    return MCW_FN(mcw_make_vec2)(ux, MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(sy, sx)));
+    return MCW_FN(mcw__unit_inv)(m, MCW_FN(mcw_make_vec2)(ux, MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(sy, sx))));
 }
 
 /* ------------------------------------------------------------------ visible normals */
@@ -408,8 +408,9 @@ static inline MCW_T MCW_FN(mcw_square_to_beckmann_visible_pdf)(MCW_VEC3 m, MCW_V
     if (!(c > -MCW_SUPPORT_SLACK)) return MCW_R(0.0);
     c = c > MCW_EPS ? c : MCW_EPS;
     p = MCW_FN(mcw__beckmann_d)(m, alpha);
-    return p > 0 ? MCW_FN(mcw__beckmann_g1_over_cos)(w.z, MCW_FN(mcw__beckmann_sigma)(w, alpha)) * c * p
-                 : MCW_R(0.0);
+    return MCW_FN(mcw__unit_pdf)(
+        m, p > 0 ? MCW_FN(mcw__beckmann_g1_over_cos)(w.z, MCW_FN(mcw__beckmann_sigma)(w, alpha)) * c * p
+                 : MCW_R(0.0));
 }
 
 /** Inverse of mcw_square_to_beckmann_visible, in [0, 1 - ulp]^2: the slopes of m, turned
@@ -424,7 +425,7 @@ static inline MCW_VEC2 MCW_FN(mcw_beckmann_visible_to_square)(MCW_VEC3 m, MCW_VE
     MCW_T u0 = MCW_FN(mcw__beckmann_slope_cdf)(x, &v);
     MCW_T u1 = MCW_FN(mcw__clamp_open)(MCW_R(0.5) * MCW_ERFC(-y));
     if (!(alpha.x > 0 && alpha.y > 0)) u0 = MCW_NAN;
-    return MCW_FN(mcw_make_vec2)(u0, u1);
+    return MCW_FN(mcw__unit_inv)(m, MCW_FN(mcw_make_vec2)(u0, u1));
 }
 
 /** Density per unit solid angle of the reflected direction wo = 2 (wi.m) m - wi when m is

@@ -189,6 +189,39 @@ static inline int MCW_FN(mcw__bad_x3)(MCW_VEC3 v) {
     return !(isfinite(v.x) && isfinite(v.y) && isfinite(v.z));
 }
 
+/* Direction arguments.  Every pdf and inverse whose points are directions (the warps of
+ * domain sphere or hemisphere) takes w as a unit vector, and checks it: w is a unit vector
+ * when | |w|^2 - 1 | <= MCW_UNIT_TOLERANCE = 2^-10 (|w| within ~5e-4 of 1).  Beyond it the pdf
+ * is 0 and the inverse NaN (and the batch kernels return MCW_ERR_INPUT), so a forgotten
+ * normalisation (w = (0, 0, 2): |w|^2 - 1 = 3) is not a plausible wrong number.  The
+ * tolerance accepts, with a margin of 2^10 or more, every output of mcwarp's forward maps
+ * in both precisions and any vector normalised in float32 and then widened to float64
+ * (| |w|^2 - 1 | of a few float32 ulps, <= 2^-21); it rejects vectors whose length is off
+ * by more than ~0.05 %.  NaN components are not "off" (NaN propagates as before; the
+ * batch kernels flag it as non-finite); an infinite one is. */
+#define MCW_UNIT_TOLERANCE 0.0009765625 /* 2^-10, exact in both precisions */
+#define MCW__UNIT_TOL ((MCW_T)MCW_UNIT_TOLERANCE)
+/* Nonzero when w is finite-length-off-unit: | |w|^2 - 1 | > 2^-10 (0 for NaN). */
+static inline int MCW_FN(mcw__off_unit)(MCW_VEC3 w) {
+    MCW_T d = (w.x * w.x + w.y * w.y + w.z * w.z) - 1;
+    return MCW_FABS(d) > MCW__UNIT_TOL;
+}
+/* A direction pdf's value p at w: p, or 0 when w is not a unit vector (bit-exact select). */
+static inline MCW_T MCW_FN(mcw__unit_pdf)(MCW_VEC3 w, MCW_T p) {
+    return MCW_FN(mcw__select)(MCW_FN(mcw__off_unit)(w), MCW_R(0.0), p);
+}
+/* A direction inverse's value u at w: u, or NaN when w is not a unit vector. */
+static inline MCW_VEC2 MCW_FN(mcw__unit_inv)(MCW_VEC3 w, MCW_VEC2 u) {
+    int off = MCW_FN(mcw__off_unit)(w);
+    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__select)(off, MCW_NAN, u.x),
+                                 MCW_FN(mcw__select)(off, MCW_NAN, u.y));
+}
+/* The batch kernels' input check for direction points: non-finite or not unit. */
+static inline int MCW_FN(mcw__bad_dir3)(MCW_VEC3 w) {
+    MCW_T d = (w.x * w.x + w.y * w.y + w.z * w.z) - 1;
+    return !(MCW_FABS(d) <= MCW__UNIT_TOL);
+}
+
 /* Error-free transformations (for the setups of the spherical polygons): a + b and a b
  * as *hi + *lo exactly.  TwoSum (Knuth; any rounding to nearest, no branch) and TwoProd
  * by a fused multiply-add (exact barring underflow).  a and b are read before *hi and

@@ -63,8 +63,8 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cap)(MCW_VEC2 u, MCW_T one_m
 static inline MCW_T MCW_FN(mcw_square_to_uniform_cap_pdf)(MCW_VEC3 w, MCW_T one_minus_cos) {
     MCW_T t_max = MCW_FN(mcw__cap_t)(one_minus_cos);
     MCW_T t = MCW_FN(mcw__one_minus_z)(w);
-    return t <= t_max * (1 + MCW_SUPPORT_SLACK) ? MCW_INV_2PI / t_max
-                                                : (t_max == t_max ? MCW_R(0.0) : MCW_NAN);
+    return MCW_FN(mcw__unit_pdf)(w, t <= t_max * (1 + MCW_SUPPORT_SLACK) ? MCW_INV_2PI / t_max
+                                                : (t_max == t_max ? MCW_R(0.0) : MCW_NAN));
 }
 
 /* The inverse of a cap given a valid t_max (or NaN). */
@@ -76,7 +76,7 @@ static inline MCW_VEC2 MCW_FN(mcw__cap_to_square)(MCW_VEC3 w, MCW_T t_max) {
 /** Inverse of mcw_square_to_uniform_cap: u = (t / t_max, phi / 2pi) in [0, 1 - ulp]^2;
  *  seam at phi = 0; directions outside the cap clamp to u.x = 1 - ulp. */
 static inline MCW_VEC2 MCW_FN(mcw_uniform_cap_to_square)(MCW_VEC3 w, MCW_T one_minus_cos) {
-    return MCW_FN(mcw__cap_to_square)(w, MCW_FN(mcw__cap_t)(one_minus_cos));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw__cap_to_square)(w, MCW_FN(mcw__cap_t)(one_minus_cos)));
 }
 
 /** Uniform direction in the cone of the given half-angle about +z: the cap of
@@ -96,7 +96,7 @@ static inline MCW_T MCW_FN(mcw_square_to_uniform_cone_pdf)(MCW_VEC3 w, MCW_T hal
 static inline MCW_VEC2 MCW_FN(mcw_uniform_cone_to_square)(MCW_VEC3 w, MCW_T half_angle) {
     /* mcw_cone_one_minus_cos is already NaN outside the range (no second check, which
      * would keep the batch loop from vectorising) */
-    return MCW_FN(mcw__cap_to_square)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw__cap_to_square)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle)));
 }
 
 /* ---------------------------------------------------------------- cones about an axis
@@ -167,7 +167,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cap_axis)(MCW_VEC2 u, MCW_T 
  *  the angular slack of world coordinates (see above), else 0; NaN for a bad size. */
 static inline MCW_T MCW_FN(mcw_square_to_uniform_cap_axis_pdf)(MCW_VEC3 w, MCW_T one_minus_cos,
                                                                MCW_VEC3 axis) {
-    return MCW_FN(mcw__cap_axis_pdf)(w, MCW_FN(mcw__cap_t)(one_minus_cos), axis);
+    return MCW_FN(mcw__unit_pdf)(w, MCW_FN(mcw__cap_axis_pdf)(w, MCW_FN(mcw__cap_t)(one_minus_cos), axis));
 }
 
 /** Inverse of mcw_square_to_uniform_cap_axis: u = (t / t_max, phi / 2pi) in [0, 1 - ulp]^2,
@@ -175,7 +175,7 @@ static inline MCW_T MCW_FN(mcw_square_to_uniform_cap_axis_pdf)(MCW_VEC3 w, MCW_T
  *  directions outside the cap clamp to u.x = 1 - ulp. */
 static inline MCW_VEC2 MCW_FN(mcw_uniform_cap_axis_to_square)(MCW_VEC3 w, MCW_T one_minus_cos,
                                                               MCW_VEC3 axis) {
-    return MCW_FN(mcw__cap_axis_to_square)(w, MCW_FN(mcw__cap_t)(one_minus_cos), axis);
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw__cap_axis_to_square)(w, MCW_FN(mcw__cap_t)(one_minus_cos), axis));
 }
 
 /** Uniform direction in the cone of the given half-angle about a unit axis (density per
@@ -190,12 +190,12 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_cone_axis)(MCW_VEC2 u, MCW_T
 /** Density of mcw_square_to_uniform_cone_axis per unit solid angle (see the cap's). */
 static inline MCW_T MCW_FN(mcw_square_to_uniform_cone_axis_pdf)(MCW_VEC3 w, MCW_T half_angle,
                                                                 MCW_VEC3 axis) {
-    return MCW_FN(mcw__cap_axis_pdf)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle), axis);
+    return MCW_FN(mcw__unit_pdf)(w, MCW_FN(mcw__cap_axis_pdf)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle), axis));
 }
 
 /** Inverse of mcw_square_to_uniform_cone_axis, in [0, 1 - ulp]^2 (see the cap's). */
 static inline MCW_VEC2 MCW_FN(mcw_uniform_cone_axis_to_square)(MCW_VEC3 w, MCW_T half_angle,
                                                                MCW_VEC3 axis) {
-    return MCW_FN(mcw__cap_axis_to_square)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle), axis);
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw__cap_axis_to_square)(w, MCW_FN(mcw_cone_one_minus_cos)(half_angle), axis));
 }
 #undef MCW__CONE_ANGLE_SLACK

@@ -18,12 +18,12 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_cosine_hemisphere)(MCW_VEC2 u) {
 /** Density of mcw_square_to_cosine_hemisphere per unit solid angle: cos(theta)/pi = z/pi
  *  for z > 0, 0 on and below the horizon (w is assumed unit). */
 static inline MCW_T MCW_FN(mcw_square_to_cosine_hemisphere_pdf)(MCW_VEC3 w) {
-    return w.z > 0 ? w.z * MCW_INV_PI : MCW_R(0.0);
+    return MCW_FN(mcw__unit_pdf)(w, w.z > 0 ? w.z * MCW_INV_PI : MCW_R(0.0));
 }
 
 /** Inverse of mcw_square_to_cosine_hemisphere: the concentric inverse of (x, y), in
  *  [0, 1 - ulp]^2; continuous (no seam).  z is not used, so directions below the
  *  horizon map like their mirror images above it. */
 static inline MCW_VEC2 MCW_FN(mcw_cosine_hemisphere_to_square)(MCW_VEC3 w) {
-    return MCW_FN(mcw_uniform_disk_to_square_concentric)(MCW_FN(mcw_make_vec2)(w.x, w.y));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_uniform_disk_to_square_concentric)(MCW_FN(mcw_make_vec2)(w.x, w.y)));
 }

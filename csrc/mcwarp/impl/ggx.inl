@@ -235,7 +235,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_ggx)(MCW_VEC2 u, MCW_VEC2 alpha) {
 /** Density of mcw_square_to_ggx per unit solid angle of m: D(m) m.z for m.z > 0, else 0
  *  (D as mcw_ggx_d). */
 static inline MCW_T MCW_FN(mcw_square_to_ggx_pdf)(MCW_VEC3 m, MCW_VEC2 alpha) {
-    return MCW_FN(mcw_ggx_d)(m, alpha) * m.z;
+    return MCW_FN(mcw__unit_pdf)(m, MCW_FN(mcw_ggx_d)(m, alpha) * m.z);
 }
 
 /** Inverse of mcw_square_to_ggx, in [0, 1 - ulp]^2: with the stretched slope vector
@@ -244,8 +244,8 @@ static inline MCW_T MCW_FN(mcw_square_to_ggx_pdf)(MCW_VEC3 m, MCW_VEC2 alpha) {
 static inline MCW_VEC2 MCW_FN(mcw_ggx_to_square)(MCW_VEC3 m, MCW_VEC2 alpha) {
     MCW_T x = m.x / alpha.x, y = m.y / alpha.y, a = x * x + y * y;
     MCW_T ux = m.z > 0 ? a / (a + m.z * m.z) : MCW_ONE_MINUS_EPS;
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(ux),
-                                 MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(y, x)));
+    return MCW_FN(mcw__unit_inv)(m, MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(ux),
+                                 MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(y, x))));
 }
 
 /* ------------------------------------------------------------------ visible normals */
@@ -272,7 +272,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_ggx_visible)(MCW_VEC2 u, MCW_VEC2 al
 static inline MCW_T MCW_FN(mcw_square_to_ggx_visible_pdf)(MCW_VEC3 m, MCW_VEC2 alpha, MCW_VEC3 wi) {
     MCW_VEC3 v = MCW_FN(mcw_microfacet_upper_view)(wi);
     MCW_T d = MCW_FN(mcw__ggx_dot2)(v, m);
-    return d > 0 ? d * MCW_FN(mcw_ggx_d)(m, alpha) * MCW_FN(mcw__ggx_vis_norm)(v, alpha) : MCW_R(0.0);
+    return MCW_FN(mcw__unit_pdf)(m, d > 0 ? d * MCW_FN(mcw_ggx_d)(m, alpha) * MCW_FN(mcw__ggx_vis_norm)(v, alpha) : MCW_R(0.0));
 }
 
 /** Inverse of mcw_square_to_ggx_visible, in [0, 1 - ulp]^2: the cap point c, the mirror
@@ -282,7 +282,7 @@ static inline MCW_T MCW_FN(mcw_square_to_ggx_visible_pdf)(MCW_VEC3 m, MCW_VEC2 a
 static inline MCW_VEC2 MCW_FN(mcw_ggx_visible_to_square)(MCW_VEC3 m, MCW_VEC2 alpha, MCW_VEC3 wi) {
     MCW_T t, omz;
     MCW_VEC3 i = MCW_FN(mcw__ggx_stretch_view)(MCW_FN(mcw_microfacet_upper_view)(wi), alpha, &t, &omz);
-    return MCW_FN(mcw__ggx_cap_to_square)(m, alpha, i, i.z);
+    return MCW_FN(mcw__unit_inv)(m, MCW_FN(mcw__ggx_cap_to_square)(m, alpha, i, i.z));
 }
 
 /** Density per unit solid angle of the reflected direction wo = 2 (wi.m) m - wi when m is
@@ -357,7 +357,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_ggx_visible_bounded)(MCW_VEC2 u, MCW
  *  m.z <= 0. */
 static inline MCW_T MCW_FN(mcw_square_to_ggx_visible_bounded_pdf)(MCW_VEC3 m, MCW_VEC2 alpha,
                                                                   MCW_VEC3 wi) {
-    return MCW_FN(mcw__ggx_bounded_density)(m, alpha, MCW_FN(mcw_microfacet_upper_view)(wi));
+    return MCW_FN(mcw__unit_pdf)(m, MCW_FN(mcw__ggx_bounded_density)(m, alpha, MCW_FN(mcw_microfacet_upper_view)(wi)));
 }
 
 /** Inverse of mcw_square_to_ggx_visible_bounded, in [0, 1 - ulp]^2: from the cap point
@@ -368,7 +368,7 @@ static inline MCW_VEC2 MCW_FN(mcw_ggx_visible_bounded_to_square)(MCW_VEC3 m, MCW
     MCW_T b, omb, gap, den, omiz;
     MCW_VEC3 i = MCW_FN(mcw__ggx_bounded_setup)(MCW_FN(mcw_microfacet_upper_view)(wi), alpha, &b,
                                                 &omb, &gap, &den, &omiz);
-    return MCW_FN(mcw__ggx_cap_to_square)(m, alpha, i, b);
+    return MCW_FN(mcw__unit_inv)(m, MCW_FN(mcw__ggx_cap_to_square)(m, alpha, i, b));
 }
 
 /** Density per unit solid angle of the reflected direction wo = 2 (wi.m) m - wi when m is

@@ -115,16 +115,16 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_henyey_greenstein)(MCW_VEC2 u, MCW_T
  *  (x^2 + y^2) / (1 + z) near +z) and (1 + g)^2 - 2 g s for g < 0 (s = 1 + z from
  *  (x^2 + y^2) / (1 - z) near -z).  Positive on the whole sphere; NaN for a bad g. */
 static inline MCW_T MCW_FN(mcw_square_to_henyey_greenstein_pdf)(MCW_VEC3 w, MCW_T g) {
-    return MCW_FN(mcw__hg_density)(MCW_FN(mcw__one_minus_z)(w), MCW_FN(mcw__one_plus_z)(w), g);
+    return MCW_FN(mcw__unit_pdf)(w, MCW_FN(mcw__hg_density)(MCW_FN(mcw__one_minus_z)(w), MCW_FN(mcw__one_plus_z)(w), g));
 }
 
 /** Inverse of mcw_square_to_henyey_greenstein: u = (F(t), phi / 2pi) in [0, 1 - ulp]^2,
  *  F(t) = (1 + g) t / (sqrt(D) (sqrt(D) + 1 - g)).  Seam at phi = 0; the poles map to
  *  u.y = 0.  NaN for a bad g. */
 static inline MCW_VEC2 MCW_FN(mcw_henyey_greenstein_to_square)(MCW_VEC3 w, MCW_T g) {
-    return MCW_FN(mcw_make_vec2)(
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(
         MCW_FN(mcw__hg_u)(MCW_FN(mcw__one_minus_z)(w), MCW_FN(mcw__one_plus_z)(w), g),
-        MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
+        MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x))));
 }
 
 /** Direction from the Henyey-Greenstein phase function of mean cosine g about a unit axis,
@@ -143,8 +143,8 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_henyey_greenstein_axis)(MCW_VEC2 u, 
  *  1 + cos(theta) = mcw_one_minus_cos(w, -axis) (cross products, never 1 -+ w.axis). */
 static inline MCW_T MCW_FN(mcw_square_to_henyey_greenstein_axis_pdf)(MCW_VEC3 w, MCW_T g,
                                                                      MCW_VEC3 axis) {
-    return MCW_FN(mcw__hg_density)(MCW_FN(mcw_one_minus_cos)(w, axis),
-                                   MCW_FN(mcw_one_minus_cos)(w, MCW_FN(mcw__neg3)(axis)), g);
+    return MCW_FN(mcw__unit_pdf)(w, MCW_FN(mcw__hg_density)(MCW_FN(mcw_one_minus_cos)(w, axis),
+                                   MCW_FN(mcw_one_minus_cos)(w, MCW_FN(mcw__neg3)(axis)), g));
 }
 
 /** Inverse of mcw_square_to_henyey_greenstein_axis, in [0, 1 - ulp]^2: u.x = F(t) (t, s
@@ -152,8 +152,8 @@ static inline MCW_T MCW_FN(mcw_square_to_henyey_greenstein_axis_pdf)(MCW_VEC3 w,
 static inline MCW_VEC2 MCW_FN(mcw_henyey_greenstein_axis_to_square)(MCW_VEC3 w, MCW_T g,
                                                                     MCW_VEC3 axis) {
     MCW_VEC3 l = MCW_FN(mcw_frame_to_local)(MCW_FN(mcw_frame_from_normal)(axis), w);
-    return MCW_FN(mcw_make_vec2)(
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(
         MCW_FN(mcw__hg_u)(MCW_FN(mcw_one_minus_cos)(w, axis),
                           MCW_FN(mcw_one_minus_cos)(w, MCW_FN(mcw__neg3)(axis)), g),
-        MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(l.y, l.x)));
+        MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(l.y, l.x))));
 }

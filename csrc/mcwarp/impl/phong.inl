@@ -109,16 +109,16 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_phong_lobe)(MCW_VEC2 u, MCW_T expone
 /** Density of mcw_square_to_phong_lobe per unit solid angle: (n + 1)/(2 pi) cos^n(theta)
  *  for z > 0, 0 otherwise; 1 - cos(theta) from (x^2 + y^2)/(1 + z), exact near the axis. */
 static inline MCW_T MCW_FN(mcw_square_to_phong_lobe_pdf)(MCW_VEC3 w, MCW_T exponent) {
-    return w.z > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw__phong_omz_w)(w), w.z, exponent)
-                   : MCW_R(0.0);
+    return MCW_FN(mcw__unit_pdf)(w, w.z > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw__phong_omz_w)(w), w.z, exponent)
+                   : MCW_R(0.0));
 }
 
 /** Inverse of mcw_square_to_phong_lobe, in [0, 1 - ulp]^2; seam at phi = 0.
  *  Directions on or below the horizon map to u.x = 1 - ulp. */
 static inline MCW_VEC2 MCW_FN(mcw_phong_lobe_to_square)(MCW_VEC3 w, MCW_T exponent) {
     double t = w.z > 0 ? MCW_FN(mcw__phong_omz_w)(w) : 1.0; /* >= 1: the rim */
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__phong_u)(t, exponent),
-                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(MCW_FN(mcw__phong_u)(t, exponent),
+                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x))));
 }
 
 /** Direction from the normalised Phong lobe cos^n about a unit axis (e.g. the mirror
@@ -143,8 +143,8 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_phong_lobe_axis)(MCW_VEC2 u, MCW_T e
 static inline MCW_T MCW_FN(mcw_square_to_phong_lobe_axis_pdf)(MCW_VEC3 w, MCW_T exponent,
                                                               MCW_VEC3 axis) {
     MCW_T c = MCW_FN(mcw_dot)(w, axis);
-    return c > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw__phong_omc_w)(w, axis), c, exponent)
-                 : MCW_R(0.0);
+    return MCW_FN(mcw__unit_pdf)(w, c > 0 ? MCW_FN(mcw__phong_density)(MCW_FN(mcw__phong_omc_w)(w, axis), c, exponent)
+                 : MCW_R(0.0));
 }
 
 /** Inverse of mcw_square_to_phong_lobe_axis, in [0, 1 - ulp]^2: u.x from
@@ -153,6 +153,6 @@ static inline MCW_VEC2 MCW_FN(mcw_phong_lobe_axis_to_square)(MCW_VEC3 w, MCW_T e
                                                              MCW_VEC3 axis) {
     MCW_VEC3 l = MCW_FN(mcw_frame_to_local)(MCW_FN(mcw_frame_from_normal)(axis), w);
     double t = MCW_FN(mcw_dot)(w, axis) > 0 ? MCW_FN(mcw__phong_omc_w)(w, axis) : 1.0; /* rim */
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__phong_u)(t, exponent),
-                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(l.y, l.x)));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(MCW_FN(mcw__phong_u)(t, exponent),
+                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(l.y, l.x))));
 }

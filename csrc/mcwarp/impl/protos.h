@@ -35,6 +35,10 @@ int mcw_isa_get(void);
 int mcw_isa_set(int level);
 /** "portable", "avx2", "avx512", or NULL for a level that does not exist. */
 const char *mcw_isa_name(int level);
+/** The tolerance on | |w|^2 - 1 | of direction arguments (2^-10; MCW_UNIT_TOLERANCE in
+ *  mcwarp/common.h): beyond it a direction pdf is 0, an inverse NaN, and the batch kernel
+ *  returns MCW_ERR_INPUT. */
+double mcw_unit_tolerance(void);
 /* The level in use (mcw_isa_get without the public name; the kernels call it). */
 int mcw__isa_level(void);
 

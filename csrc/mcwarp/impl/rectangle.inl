@@ -602,7 +602,7 @@ static inline MCW_T MCW_FN(mcw_square_to_spherical_rectangle_pdf)(MCW_VEC3 w,
     int inside = len > 0 && r->cx0 * l.x - r->sx0 * l.z >= slack &&
                  r->sx1 * l.z - r->cx1 * l.x >= slack && r->cy0 * l.y - r->sy0 * l.z >= slack &&
                  r->sy1 * l.z - r->cy1 * l.y >= slack;
-    return inside ? r->pdf : (r->pdf == r->pdf ? MCW_R(0.0) : MCW_NAN);
+    return MCW_FN(mcw__unit_pdf)(w, inside ? r->pdf : (r->pdf == r->pdf ? MCW_R(0.0) : MCW_NAN));
 }
 
 /** Inverse of mcw_square_to_spherical_rectangle: u in [0, 1 - ulp]^2 from the point where w
@@ -647,7 +647,7 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_rectangle_to_square)(MCW_VEC3 w,
     a = MCW_FN(mcw__rect_dh)(r->y0, y, dy0, r0, ry, d2);
     u1 = a <= MCW_R(0.5) * g ? a / g : 1 - MCW_FN(mcw__rect_dh)(y, r->y1, dy1, ry, r1, d2) / g;
     u0 = w.x == w.x && w.y == w.y && w.z == w.z ? u0 : MCW_NAN; /* NaN propagates */
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(u0), MCW_FN(mcw__clamp_open)(u1));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(u0), MCW_FN(mcw__clamp_open)(u1)));
 }
 
 #undef MCW__RECT_CONV

@@ -14,15 +14,15 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_sphere)(MCW_VEC2 u) {
  *  direction (w is assumed unit; it is not checked). */
 static inline MCW_T MCW_FN(mcw_square_to_uniform_sphere_pdf)(MCW_VEC3 w) {
     (void)w;
-    return MCW_INV_4PI;
+    return MCW_FN(mcw__unit_pdf)(w, MCW_INV_4PI);
 }
 
 /** Inverse of mcw_square_to_uniform_sphere: u = ((1 - z) / 2, phi / 2pi) in
  *  [0, 1 - ulp]^2, with 1 - z from (x^2 + y^2) / (1 + z) near the north pole.  The seam
  *  is phi = 0; the poles map to u.y = 0 (their azimuth is undefined). */
 static inline MCW_VEC2 MCW_FN(mcw_uniform_sphere_to_square)(MCW_VEC3 w) {
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(MCW_FN(mcw__one_minus_z)(w) * MCW_R(0.5)),
-                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(MCW_FN(mcw__one_minus_z)(w) * MCW_R(0.5)),
+                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x))));
 }
 
 /** Uniform direction on the upper hemisphere z > 0 (per unit solid angle):
@@ -36,15 +36,15 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_hemisphere)(MCW_VEC2 u) {
 /** Density of mcw_square_to_uniform_hemisphere per unit solid angle: 1/(2 pi) for
  *  z >= 0, 0 below the horizon. */
 static inline MCW_T MCW_FN(mcw_square_to_uniform_hemisphere_pdf)(MCW_VEC3 w) {
-    return w.z >= 0 ? MCW_INV_2PI : MCW_R(0.0);
+    return MCW_FN(mcw__unit_pdf)(w, w.z >= 0 ? MCW_INV_2PI : MCW_R(0.0));
 }
 
 /** Inverse of mcw_square_to_uniform_hemisphere: u = (1 - z, phi / 2pi) in
  *  [0, 1 - ulp]^2, 1 - z computed without cancellation near the pole.  Seam at phi = 0;
  *  directions below the horizon clamp to u.x = 1 - ulp. */
 static inline MCW_VEC2 MCW_FN(mcw_uniform_hemisphere_to_square)(MCW_VEC3 w) {
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(MCW_FN(mcw__one_minus_z)(w)),
-                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(MCW_FN(mcw__one_minus_z)(w)),
+                            MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x))));
 }
 
 /** Uniform direction on the unit sphere by Clarberg's octahedral equal-area map (density
@@ -93,7 +93,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_uniform_sphere_equal_area)(MCW_VEC2 
  *  every direction (w is assumed unit; it is not checked). */
 static inline MCW_T MCW_FN(mcw_square_to_uniform_sphere_equal_area_pdf)(MCW_VEC3 w) {
     (void)w;
-    return MCW_INV_4PI;
+    return MCW_FN(mcw__unit_pdf)(w, MCW_INV_4PI);
 }
 
 /** Inverse of mcw_square_to_uniform_sphere_equal_area, in [0, 1 - ulp]^2 (Clarberg 2008;
@@ -121,5 +121,5 @@ static inline MCW_VEC2 MCW_FN(mcw_uniform_sphere_equal_area_to_square)(MCW_VEC3 
      * side u < 1/2 is returned for either sign of zero */
     MCW_T ux = north ? MCW_R(0.5) + MCW_COPYSIGN(hx, w.x) : (w.x > 0 ? 1 - hx : hx);
     MCW_T uy = north ? MCW_R(0.5) + MCW_COPYSIGN(hy, w.y) : (w.y > 0 ? 1 - hy : hy);
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(ux), MCW_FN(mcw__clamp_open)(uy));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(ux), MCW_FN(mcw__clamp_open)(uy)));
 }

@@ -702,7 +702,7 @@ static inline MCW_T MCW_FN(mcw_square_to_spherical_triangle_pdf)(MCW_VEC3 w,
                  MCW_FN(mcw_dot)(wb, tri.n_bc) >= -MCW_SUPPORT_SLACK &&
                  MCW_FN(mcw_dot)(wa, tri.n_ca) >= -MCW_SUPPORT_SLACK &&
                  MCW_FN(mcw_dot)(w, tri.m) >= 0;
-    return inside ? tri.inv_omega : (tri.inv_omega == tri.inv_omega ? MCW_R(0.0) : MCW_NAN);
+    return MCW_FN(mcw__unit_pdf)(w, inside ? tri.inv_omega : (tri.inv_omega == tri.inv_omega ? MCW_R(0.0) : MCW_NAN));
 }
 
 /* The solid angle E of the sub-triangle V B C'' (V = A for k = 0, C for k = 1) whose
@@ -776,8 +776,8 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_triangle_to_square)(MCW_VEC3 w,
     cb = MCW_FN(mcw__add3)(MCW_FN(mcw__sel3)(k, c0, c1), MCW_FN(mcw__sel3)(k, tri.vb[0], tri.vb[1]));
     MCW_FN(mcw__sph_tri_tmax)(cb, tri, &t_max, &two_minus_t_max);
     (void)two_minus_t_max;
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(t_max > 0 ? t / t_max : MCW_R(0.0)),
-                                 MCW_FN(mcw__clamp_open)(u_area));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(MCW_FN(mcw__clamp_open)(t_max > 0 ? t / t_max : MCW_R(0.0)),
+                                 MCW_FN(mcw__clamp_open)(u_area)));
 }
 
 #undef MCW__SEL

@@ -166,15 +166,15 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_von_mises_fisher)(MCW_VEC2 u, MCW_T 
  *  kappa t ~ 87 in float32, which no sample reaches: kappa t <= -log(2^-24) = 16.6, or
  *  36.7 in float64).  NaN for an invalid kappa. */
 static inline MCW_T MCW_FN(mcw_square_to_von_mises_fisher_pdf)(MCW_VEC3 w, MCW_T kappa) {
-    return MCW_FN(mcw__vmf_density)(MCW_FN(mcw__one_minus_z)(w), kappa);
+    return MCW_FN(mcw__unit_pdf)(w, MCW_FN(mcw__vmf_density)(MCW_FN(mcw__one_minus_z)(w), kappa));
 }
 
 /** Inverse of mcw_square_to_von_mises_fisher: u = (F(t), phi / 2pi) in [0, 1 - ulp]^2,
  *  F(t) = expm1(-kappa t) / expm1(-2 kappa), t from (x^2 + y^2) / (1 + z).  Seam at
  *  phi = 0; the poles map to u.y = 0.  NaN for an invalid kappa. */
 static inline MCW_VEC2 MCW_FN(mcw_von_mises_fisher_to_square)(MCW_VEC3 w, MCW_T kappa) {
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__vmf_u)(MCW_FN(mcw__one_minus_z)(w), kappa),
-                                 MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x)));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(MCW_FN(mcw__vmf_u)(MCW_FN(mcw__one_minus_z)(w), kappa),
+                                 MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(w.y, w.x))));
 }
 
 /** Direction from the von Mises-Fisher distribution of concentration kappa about a unit
@@ -194,7 +194,7 @@ static inline MCW_VEC3 MCW_FN(mcw_square_to_von_mises_fisher_axis)(MCW_VEC2 u, M
  *  mcw_one_minus_cos (a cross product), never 1 - w.axis.  NaN for an invalid kappa. */
 static inline MCW_T MCW_FN(mcw_square_to_von_mises_fisher_axis_pdf)(MCW_VEC3 w, MCW_T kappa,
                                                                     MCW_VEC3 axis) {
-    return MCW_FN(mcw__vmf_density)(MCW_FN(mcw_one_minus_cos)(w, axis), kappa);
+    return MCW_FN(mcw__unit_pdf)(w, MCW_FN(mcw__vmf_density)(MCW_FN(mcw_one_minus_cos)(w, axis), kappa));
 }
 
 /** Inverse of mcw_square_to_von_mises_fisher_axis, in [0, 1 - ulp]^2: u.x = F(t) with t
@@ -202,8 +202,8 @@ static inline MCW_T MCW_FN(mcw_square_to_von_mises_fisher_axis_pdf)(MCW_VEC3 w, 
 static inline MCW_VEC2 MCW_FN(mcw_von_mises_fisher_axis_to_square)(MCW_VEC3 w, MCW_T kappa,
                                                                    MCW_VEC3 axis) {
     MCW_VEC3 l = MCW_FN(mcw_frame_to_local)(MCW_FN(mcw_frame_from_normal)(axis), w);
-    return MCW_FN(mcw_make_vec2)(MCW_FN(mcw__vmf_u)(MCW_FN(mcw_one_minus_cos)(w, axis), kappa),
-                                 MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(l.y, l.x)));
+    return MCW_FN(mcw__unit_inv)(w, MCW_FN(mcw_make_vec2)(MCW_FN(mcw__vmf_u)(MCW_FN(mcw_one_minus_cos)(w, axis), kappa),
+                                 MCW_FN(mcw__azimuth_to_unit)(MCW_ATAN2(l.y, l.x))));
 }
 
 #undef MCW__VMF_EXPK
