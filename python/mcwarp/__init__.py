@@ -18,7 +18,7 @@ True
 against run time.
 """
 from ._mcwarp import ffi as _ffi, lib as _lib
-from ._core import FUNCTIONS, PARAMS, REGISTRY, Function, Param, Warp, exported_functions
+from ._core import FUNCTIONS, PARAMS, REGISTRY, UNIT_TOLERANCE, Function, Param, Warp, exported_functions
 from .frame import frame_to_local, frame_to_world
 from .isa import isa, isa_levels, set_isa
 from .estimator import RunningStats
@@ -52,6 +52,6 @@ __all__ = sorted(
        "stratified_1d",
        "balance_heuristic", "power_heuristic", "one_sample_mis_weight", "choose_strategy",
        "RunningStats", "cmj", "pmj02",
-       "registry", "functions", "isa", "isa_levels", "set_isa", "Warp", "Function", "Param", "PARAMS", "__version__",
+       "registry", "functions", "isa", "isa_levels", "set_isa", "Warp", "Function", "Param", "PARAMS", "UNIT_TOLERANCE", "__version__",
        "AliasTable", "Distribution1D", "Distribution1DLinear", "Distribution2D"]
 )

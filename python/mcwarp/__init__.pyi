@@ -8,6 +8,8 @@ import numpy.typing as npt
 from ._core import FUNCTIONS as FUNCTIONS, PARAMS as PARAMS, Function as Function, Param as Param, Warp as Warp
 
 __version__: str
+#: Tolerance on | |w|^2 - 1 | of the direction arguments of pdfs and inverses (2^-10).
+UNIT_TOLERANCE: float
 
 def registry() -> tuple[Warp, ...]: ...
 def functions() -> tuple[Function, ...]: ...

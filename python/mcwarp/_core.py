@@ -162,6 +162,18 @@ def check_out(out, shape, dtype, fname):
     return out
 
 
+def _check_overlap(res, a, out, fname):
+    """out= may be the input array itself (in place: the kernels read each block of points
+    before they write its results), but no other array that shares memory with it."""
+    if out is None or not np.may_share_memory(res, a):
+        return
+    same = (res.shape == a.shape and res.strides == a.strides
+            and res.__array_interface__["data"][0] == a.__array_interface__["data"][0])
+    if not same:
+        raise ValueError(f"{fname}: out overlaps the input; it may be the input itself "
+                         f"(same shape, in place) or memory of its own")
+
+
 def _param_value(param, value, fname, dtype, ctype):
     """A C argument for one shape parameter, plus the object that keeps it alive."""
     if param.size == 1:
@@ -218,6 +230,39 @@ def _bad_x(name):
     return message
 
 
+#: The tolerance on | |w|^2 - 1 | of the direction arguments of pdfs and inverses (2^-10,
+#: from the C library: mcw_unit_tolerance).
+UNIT_TOLERANCE = float(lib.mcw_unit_tolerance())
+
+#: Domains whose points are directions (unit vectors): their pdfs and inverses check |w|.
+DIRECTION_DOMAINS = ("sphere", "hemisphere")
+
+
+def _bad_dir(name):
+    """The message for direction points that are not finite or not unit vectors."""
+    finite_message = _bad_x(name)
+
+    def message(x):
+        x = np.asarray(x)
+        if not np.all(np.isfinite(x)):
+            return finite_message(x)
+        # |w|^2 in the points' own precision, summed as the C check sums it
+        sq = (x[..., 0] * x[..., 0] + x[..., 1] * x[..., 1]) + x[..., 2] * x[..., 2]
+        off = ~(np.abs(sq - 1) <= UNIT_TOLERANCE)
+        count = int(np.count_nonzero(off))
+        head = (f"{name} must be unit vectors (| |{name}|^2 - 1 | <= 2^-10, "
+                f"mcwarp.UNIT_TOLERANCE); normalise it first")
+        if count == 0:  # (rounding at the boundary): only the C check saw it
+            return head
+        where = tuple(int(i) for i in np.argwhere(off)[0])
+        row = x[where]
+        return (f"{head}: {name}[{', '.join(map(str, where))}] = {row.tolist()} has norm "
+                f"{float(np.sqrt(np.sum(row.astype(np.float64) ** 2))):.9g}; "
+                f"{count} of {sq.size} points are not unit")
+
+    return message
+
+
 def _make_function(warp, kind):
     """The numpy function for one of a warp's three batch entries.
 
@@ -234,6 +279,8 @@ def _make_function(warp, kind):
     else:
         cname, pyname, dim_a, dim_b = warp.inverse_name, warp.inverse_name, warp.dim_out, warp.dim_in
         argname, bad = _point_name(warp), None
+    if kind != "forward" and warp.domain in DIRECTION_DOMAINS:
+        bad = _bad_dir(argname)
     function = _numpy_function(cname, argname, dim_a, dim_b, warp.params, bad)
     function.__doc__ = _docstring(warp, kind, pyname, argname, dim_a, dim_b)
     function.warp = warp
@@ -475,6 +522,7 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
             lead = a.shape[:-1]
         shape = lead if dim_b == 1 else lead + (dim_b,)
         res = check_out(out, shape, a.dtype, pyname)
+        _check_overlap(res, a, out, pyname)
         ctype = _TAGS[a.dtype][1]
         cache = caches[a.dtype]
         cargs, keep = [], []
@@ -506,7 +554,7 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
                  "_C32": caches[f32], "_C64": caches[f64], "_TUNING": _TUNING,
                  "_T32": ffi.typeof("float[]"), "_T64": ffi.typeof("double[]"),
                  "_auto": _run_auto, "_asarray": np.asarray,
-                 "_frozen": _frozen, "_remember": _remember}
+                 "_frozen": _frozen, "_remember": _remember, "_msm": np.may_share_memory}
     assert lib.MCW_OK == 0
     plist = []
     for i, p in enumerate(params):
@@ -603,7 +651,8 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
         f"                {pad}_a = _fb(_ct, {x})",
         f"                {pad}if out is None:",
         f"                {pad}    _r = _empty(_os, _dt)",
-        f"                {pad}elif (out.dtype is _dt or out.dtype == _dt) and out.shape == _os and out.flags.writeable:",
+        f"                {pad}elif (out.dtype is _dt or out.dtype == _dt) and out.shape == _os and out.flags.writeable "
+        f"and (out is {x} or not _msm(out, {x})):",
         f"                {pad}    _r = out  # (a non-contiguous out makes from_buffer raise)",
         f"                {pad}else:",
         f"                {pad}    raise ValueError  # the slow path says what is wrong",
@@ -677,6 +726,13 @@ def _docstring(warp, kind, pyname, argname, dim_a, dim_b):
         )
         ret = "ndarray, shape (...), the dtype of the input"
         raises = "ValueError if a point is not finite or a parameter is out of range."
+        if warp.domain in DIRECTION_DOMAINS:
+            body += (f"  {argname} must be unit vectors: where | |{argname}|^2 - 1 | > 2^-10 "
+                     f"(``mcwarp.UNIT_TOLERANCE``: a forgotten normalisation) it raises "
+                     f"ValueError, and the C function returns 0 (the batch kernel "
+                     f"MCW_ERR_INPUT).")
+            raises = ("ValueError if a point is not finite or not a unit vector, or a "
+                      "parameter is out of range.")
     else:
         head = f"Inverse of ``{warp.stem}``: points back to the unit {'interval' if dim_b == 1 else 'square'}."
         body = (
@@ -686,6 +742,11 @@ def _docstring(warp, kind, pyname, argname, dim_a, dim_b):
         )
         ret = f"ndarray, shape {_shape_text(dim_b)}, the dtype of the input"
         raises = "ValueError if a point is not finite or a parameter is out of range."
+        if warp.domain in DIRECTION_DOMAINS:
+            body += (f"  {argname} must be unit vectors (| |{argname}|^2 - 1 | <= 2^-10, "
+                     f"``mcwarp.UNIT_TOLERANCE``; else ValueError, and NaN from C).")
+            raises = ("ValueError if a point is not finite or not a unit vector, or a "
+                      "parameter is out of range.")
     lines = [
         head,
         "",

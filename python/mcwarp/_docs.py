@@ -12,7 +12,7 @@ import inspect
 import pathlib
 import sys
 
-from ._core import _NO_DEFAULT, FUNCTIONS, REGISTRY
+from ._core import _NO_DEFAULT, DIRECTION_DOMAINS, FUNCTIONS, REGISTRY
 
 STUB = pathlib.Path(__file__).with_name("__init__.pyi")
 
@@ -33,8 +33,10 @@ def table():
                            + ("" if p.default is _NO_DEFAULT else f" (default {p.default})")
                            for p in w.params) or "none"
         inverse = f"`{w.inverse_name}`" if w.has_inverse else "none"
+        # directions: the pdf and inverse take unit vectors only (| |w|^2 - 1 | <= 2^-10)
+        unit = "; unit `w`" if w.domain in DIRECTION_DOMAINS else ""
         lines.append(
-            f"| `{w.stem}` | {w.doc} | {_MEASURE[w.measure]} (`{w.pdf_name}`) | {params} "
+            f"| `{w.stem}` | {w.doc} | {_MEASURE[w.measure]} (`{w.pdf_name}`{unit}) | {params} "
             f"| {inverse} | `mcwarp/{w.module}.h` |"
         )
     if FUNCTIONS:
@@ -120,9 +122,12 @@ def stub():
              "import numpy as np", "import numpy.typing as npt", "",
              "from ._core import FUNCTIONS as FUNCTIONS, PARAMS as PARAMS, Function as Function, "
              "Param as Param, Warp as Warp", "",
-             "__version__: str", "", "def registry() -> tuple[Warp, ...]: ...",
+             "__version__: str",
+             "#: Tolerance on | |w|^2 - 1 | of the direction arguments of pdfs and inverses (2^-10).",
+             "UNIT_TOLERANCE: float", "", "def registry() -> tuple[Warp, ...]: ...",
              "def functions() -> tuple[Function, ...]: ...", ""]
-    skip = ("registry", "functions", "Warp", "Function", "Param", "PARAMS", "FUNCTIONS", "__version__")
+    skip = ("registry", "functions", "Warp", "Function", "Param", "PARAMS", "FUNCTIONS", "__version__",
+            "UNIT_TOLERANCE")
     hand = sorted(n for n in mcwarp.__all__ if n not in mcwarp._core.exported_functions()
                   and n not in skip)
     for name in hand:
