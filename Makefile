@@ -44,9 +44,10 @@ test: test-c test-py
 test-py: $(VENV)/.built
 	$(PY) -m pytest -q --durations=15 tests
 
-test-c: $(BUILD)/test_core test-headers test-select $(NONWARP_TESTS:%=$(BUILD)/test_%) $(BUILD)/test_threads
+test-c: $(BUILD)/test_core test-headers test-select $(NONWARP_TESTS:%=$(BUILD)/test_%) $(BUILD)/test_threads $(BUILD)/test_edges
 	./$(BUILD)/test_core
 	./$(BUILD)/test_threads
+	./$(BUILD)/test_edges
 	for t in $(NONWARP_TESTS); do ./$(BUILD)/test_$$t || exit 1; done
 
 # Every module compiled once (all modules, no selection) and shared by the C tests.
@@ -61,9 +62,12 @@ $(BUILD)/all/libmcwarp.a: $(ALL_OBJ)
 $(BUILD)/test_core: tests/c/test_core.c tests/c/check.h $(BUILD)/all/libmcwarp.a $(HEADERS)
 	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc tests/c/test_core.c $(BUILD)/all/libmcwarp.a -lm -o $@
 
-# Concurrent batch calls (pthreads) == a serial run, bit for bit (tests/c/test_threads.c).
+# Concurrent batch calls (pthreads) == a serial run, bit for bit (tests/c/test_threads.c);
+# the edge semantics of the C API (tests/c/test_edges.c, docs/robustness.md).
 $(BUILD)/test_threads: tests/c/test_threads.c tests/c/check.h $(BUILD)/all/libmcwarp.a $(HEADERS)
 	$(CC) $(CWARN) $(CFLAGS_FP) -pthread -Icsrc tests/c/test_threads.c $(BUILD)/all/libmcwarp.a -lm -o $@
+$(BUILD)/test_edges: tests/c/test_edges.c tests/c/check.h $(BUILD)/all/libmcwarp.a $(HEADERS)
+	$(CC) $(CWARN) $(CFLAGS_FP) -Icsrc tests/c/test_edges.c $(BUILD)/all/libmcwarp.a -lm -o $@
 
 # The C tests of NONWARP_TESTS, one program each.
 $(NONWARP_TESTS:%=$(BUILD)/test_%): $(BUILD)/test_%: tests/c/test_%.c tests/c/check.h $(BUILD)/all/libmcwarp.a $(HEADERS)

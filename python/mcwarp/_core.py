@@ -123,6 +123,13 @@ def as_real_array(x, name, fname, dtype=None):
     (complex, object, strings, long double) is refused with a TypeError naming the
     argument, rather than converted with a silent loss.
     """
+    arr, dt = real_dtype(x, name, fname, dtype)
+    return np.ascontiguousarray(arr, dtype=dt)
+
+
+def real_dtype(x, name, fname, dtype=None):
+    """``np.asarray(x)`` (no copy of an ndarray) and the dtype as_real_array converts it
+    to, so that shapes can be checked before a copy is made."""
     if dtype is not None:
         dt = np.dtype(dtype)
         if dt not in _TAGS:
@@ -144,7 +151,7 @@ def as_real_array(x, name, fname, dtype=None):
             )
     elif arr.dtype.kind not in "biuf":
         raise TypeError(f"{fname}: {name} must be real numbers, got dtype {arr.dtype}")
-    return np.ascontiguousarray(arr, dtype=dt)
+    return arr, dt
 
 
 def check_out(out, shape, dtype, fname):
@@ -513,15 +520,18 @@ def _numpy_function(pyname, argname, dim_a, dim_b, params, bad=None):
 
     def implementation(x, args, out, dtype, threads):
         wanted = _threads_arg(threads, pyname)
-        a = as_real_array(x, argname, pyname, dtype)
+        # shapes and out= are checked before the points are copied (a strided view of
+        # many points, even a zero-stride one, is refused without a copy)
+        a, dt = real_dtype(x, argname, pyname, dtype)
         if dim_a == 1:  # 1-D points: every element is one point, like a ufunc
-            lead = a.shape
+            lead = a.shape if a.ndim else (1,)  # (a 0-d input is one point, shape (1,))
         elif a.ndim == 0 or a.shape[-1] != dim_a:
             raise ValueError(f"{pyname}: {argname} must have shape (..., {dim_a}), got {a.shape}")
         else:
             lead = a.shape[:-1]
         shape = lead if dim_b == 1 else lead + (dim_b,)
-        res = check_out(out, shape, a.dtype, pyname)
+        res = check_out(out, shape, dt, pyname)
+        a = np.ascontiguousarray(a, dtype=dt)
         _check_overlap(res, a, out, pyname)
         ctype = _TAGS[a.dtype][1]
         cache = caches[a.dtype]

@@ -254,7 +254,8 @@
         params(MCW__PLOCAL)                                                                  \
         if (n == 0) return MCW_OK;                                                           \
         if (!in || !out) return MCW_ERR_NULL;                                                \
-        if (n > (size_t)-1 / 3u) return MCW_ERR_SIZE;                                        \
+        /* n * 3 * sizeof(T), the bytes of the widest array, must fit in a size_t */        \
+        if (n > (size_t)-1 / (3u * sizeof(MCW_T))) return MCW_ERR_SIZE;                      \
         isa = mcw__isa_level();                                                              \
         (void)isa;                                                                           \
         block = MCW__PICK(fname);                                                            \
