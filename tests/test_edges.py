@@ -7,6 +7,7 @@ tests/test_pylayer.py), the fast and slow paths giving the same outcome for bad 
 (test_pylayer.py).
 """
 import math
+import re
 
 import numpy as np
 import pytest
@@ -119,10 +120,12 @@ def test_direction_arguments_must_be_unit_vectors(w):
             bad = x.copy()
             bad[5] = (x[5].astype(np.float64) * scale).astype(dtype)
             norm = float(np.linalg.norm(bad[5].astype(np.float64)))
-            for fn in (case.pdf, case.inverse):
+            for fn in (w.pdf, w.inverse):
                 with pytest.raises(ValueError, match=rf"{fn.__name__}: w must be unit vectors "
-                                   rf".*w\[5\] = .* has norm {norm:.6}.*1 of 64 points"):
-                    fn(bad)
+                                   rf".*w\[5\] = .* has norm (\S+); 1 of 64 points") as err:
+                    fn(bad, *case.params)
+                said = float(re.search(r"has norm (\S+);", str(err.value)).group(1))
+                assert said == pytest.approx(norm, rel=1e-6, abs=1e-30), (said, norm)
 
 
 def test_the_issue_example_raises_and_c_returns_zero():

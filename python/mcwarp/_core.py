@@ -254,7 +254,8 @@ def _bad_dir(name):
         if not np.all(np.isfinite(x)):
             return finite_message(x)
         # |w|^2 in the points' own precision, summed as the C check sums it
-        sq = (x[..., 0] * x[..., 0] + x[..., 1] * x[..., 1]) + x[..., 2] * x[..., 2]
+        with np.errstate(over="ignore", invalid="ignore"):  # |w|^2 may overflow: not unit
+            sq = (x[..., 0] * x[..., 0] + x[..., 1] * x[..., 1]) + x[..., 2] * x[..., 2]
         off = ~(np.abs(sq - 1) <= UNIT_TOLERANCE)
         count = int(np.count_nonzero(off))
         head = (f"{name} must be unit vectors (| |{name}|^2 - 1 | <= 2^-10, "
