@@ -481,14 +481,17 @@ def test_pdf_is_zero_off_the_support():
     """PEER-TRAPS (pbrt-v3 #319): a density that does not vanish off its support."""
     q = ROWS["face-on, d~10000"]  # 1e-4 rad across
     c = centre_direction(q)
-    far = [-c, np.array([1.0, 0.0, 0.0]), np.cross(c, [0.0, 1.0, 0.0])]
+    side = np.cross(c, [0.0, 1.0, 0.0])
+    far = [-c, np.array([1.0, 0.0, 0.0]), side / np.linalg.norm(side)]
     assert np.all(PDF(np.array(far), q) == 0)
     # 2e-5 rad beyond each edge (the slack is 8 ulps = 2e-15 rad)
     s, ex, ey = q
     for p in (s + 0.5 * ey - 0.2 * ex, s + 0.5 * ey + 1.2 * ex, s + 0.5 * ex - 0.2 * ey, s + 0.5 * ex + 1.2 * ey):
         w = p / np.linalg.norm(p)
         assert PDF(w, q) == 0 and PDF(w.astype(np.float32), q.astype(np.float32)) == 0
-    assert PDF(np.zeros(3), q) == 0
+    # the zero vector is no direction: refused (the C pdf returns 0: tests/c/test_edges.c)
+    with pytest.raises(ValueError, match="w must be unit vectors"):
+        PDF(np.zeros(3), q)
 
 
 @pytest.mark.parametrize("dtype", DTYPES, ids=IDS.get)

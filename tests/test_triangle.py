@@ -382,7 +382,8 @@ def test_spherical_pdf_zero_outside_and_antipode(dtype):
         pts = [-c] + [-np.array([float(x) for x in V]) for V in (S.A, S.B, S.C)]
         for n in S.normals:
             nn = np.array([float(x) for x in n])
-            pts.append(c - 1e-3 * nn * max(1e-3, float(S.omega) ** 0.5))
+            q = c - 1e-3 * nn * max(1e-3, float(S.omega) ** 0.5)
+            pts.append(q / np.linalg.norm(q))  # pdfs take unit directions
         p = mcwarp.square_to_spherical_triangle_pdf(np.array(pts, dtype), v)
         assert np.all(p[:4] == 0), "the antipodal triangle gets no density"
         outside = [i + 4 for i, n in enumerate(S.normals)
@@ -561,6 +562,7 @@ def test_spherical_jacobian_integral_round_trip(name):
     S = ref._Sph(np.asarray(tri, float).ravel().tolist())
     c = np.array([float(x) for x in ref._unit(ref._add(ref._add(S.A, S.B), S.C))])
     beyond = [c - (float(S.omega) ** 0.5 + 1e-3) * np.array([float(x) for x in n]) for n in S.normals]
+    beyond = [b / np.linalg.norm(b) for b in beyond]  # pdfs take unit directions
     assert np.all(pdf(np.array(beyond)) == 0)
     # round trip: limited by the conditioning eps / h, h the triangle's smallest angular
     # height (~ omega / its longest edge)
