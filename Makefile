@@ -318,3 +318,72 @@ uninstall:
 # and by -I csrc, as C99, C11, C++11 and C++17 (tests/test_install.py).
 test-install: $(VENV)/.built
 	$(PY) -m pytest -q tests/test_install.py
+
+# ---- `make sanitize`, `make valgrind` (docs/robustness.md, "Sanitizers and valgrind") ----
+# sanitize: every C test program of test-c, compiled (GCC, the compiler of the normal builds
+# and of the Python extension) with AddressSanitizer + UndefinedBehaviorSanitizer, float
+# division by zero and float-to-int overflow included, every finding fatal, into
+# $(SAN_BUILD); run at each ISA level the CPU has (the programs that compare every level
+# themselves once), in the reduced mode of the large sweeps (MCWARP_TEST_QUICK=1).  Then
+# the Python extension linked against the same instrumented objects, in a package tree of
+# its own ($(SAN_BUILD)/py: symlinks to python/mcwarp plus that extension; .venv's is not
+# touched), and SAN_PYTESTS run on it with the compiler's libasan preloaded (the
+# interpreter is not instrumented; its own allocations are not leak-checked).
+# -O1: the checks are the same at any level (UBSan instruments the source operations,
+# before if-conversion and vectorisation) and the build is ~30 % cheaper than at -O3.
+SAN_BUILD := $(BUILD)/asan
+# every finding fatal (SAN_RECOVER=-fsanitize-recover=all to see them all in one run)
+SAN_RECOVER ?= -fno-sanitize-recover=all
+SAN_FLAGS := -fsanitize=address,undefined -fsanitize=float-divide-by-zero,float-cast-overflow \
+	$(SAN_RECOVER) -fno-omit-frame-pointer -g
+SAN_CFLAGS := -O1 -ffp-contract=off -fno-math-errno -fno-trapping-math -fPIC $(SAN_FLAGS)
+C_TESTS := core $(NONWARP_TESTS)
+# The C tests that run every ISA level themselves (mcw_isa_set or target attributes).
+C_TESTS_ALL_LEVELS := vmath erfc pointsets
+SAN_PYTESTS ?= tests/test_registry.py tests/test_api.py tests/test_signatures.py tests/test_pylayer.py
+SAN_ENV := MCWARP_TEST_QUICK=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1
+# $(call RUN_LOGGED,title,command): runs command into $(SAN_BUILD)/run.log, prints the title
+# and the log's last line, or the whole log and fails.
+RUN_LOGGED = mkdir -p $(SAN_BUILD); echo "$(1)"; $(2) >$(SAN_BUILD)/run.log 2>&1 || \
+	{ cat $(SAN_BUILD)/run.log; echo "FAILED: $(1)"; exit 1; }; tail -1 $(SAN_BUILD)/run.log
+ISA_LEVELS = $$($(PY) -c 'from mcwarp.isa import isa_levels; print(*isa_levels())')
+.PHONY: sanitize sanitize-build sanitize-c sanitize-py valgrind
+
+sanitize: sanitize-c sanitize-py
+
+# The instrumented objects and programs; a change of compiler or flags rebuilds them all.
+sanitize-build:
+	@mkdir -p $(SAN_BUILD) && echo '$(CC) $(SAN_CFLAGS)' | cmp -s - $(SAN_BUILD)/flags || \
+	  { rm -rf $(SAN_BUILD) && mkdir -p $(SAN_BUILD) && echo '$(CC) $(SAN_CFLAGS)' > $(SAN_BUILD)/flags; }
+	@$(MAKE) --no-print-directory BUILD=$(SAN_BUILD) CFLAGS_FP="$(SAN_CFLAGS)" \
+	  $(C_TESTS:%=$(SAN_BUILD)/test_%) $(SAN_BUILD)/all/libmcwarp.a
+
+sanitize-c: $(VENV)/.built sanitize-build
+	@$(MAKE) --no-print-directory lib MODULES=cosine BUILD=$(SAN_BUILD)/select CFLAGS_FP="$(SAN_CFLAGS)" >/dev/null
+	$(CC) $(CWARN) $(SAN_CFLAGS) -Icsrc tests/c/test_select.c $(SAN_BUILD)/select/libmcwarp.a -lm -o $(SAN_BUILD)/test_select
+	@$(call RUN_LOGGED,sanitize: test_select cosine,$(SAN_ENV) ./$(SAN_BUILD)/test_select cosine)
+	@for isa in $(ISA_LEVELS); do for t in $(filter-out $(C_TESTS_ALL_LEVELS),$(C_TESTS)); do \
+	  $(call RUN_LOGGED,sanitize: test_$$t MCWARP_ISA=$$isa,$(SAN_ENV) MCWARP_ISA=$$isa ./$(SAN_BUILD)/test_$$t); done; done
+	@for t in $(C_TESTS_ALL_LEVELS); do \
+	  $(call RUN_LOGGED,sanitize: test_$$t (every level),$(SAN_ENV) ./$(SAN_BUILD)/test_$$t); done
+
+SAN_PY := $(SAN_BUILD)/py
+SAN_LIBASAN = $$($(CC) -print-file-name=libasan.so)
+sanitize-py: $(VENV)/.built sanitize-build
+	@rm -rf $(SAN_PY) && mkdir -p $(SAN_PY)/mcwarp
+	@for f in python/mcwarp/*; do case $$f in *_mcwarp*) ;; *) ln -s $(CURDIR)/$$f $(SAN_PY)/mcwarp/;; esac; done
+	MCWARP_SANITIZE="$(SAN_FLAGS)" MCWARP_OBJECTS=$(CURDIR)/$(SAN_BUILD)/all/libmcwarp.a \
+	  $(PY) python/mcwarp/_build.py $(SAN_PY) >$(SAN_BUILD)/py-build.log 2>&1 || { cat $(SAN_BUILD)/py-build.log; exit 1; }
+	LD_PRELOAD=$(SAN_LIBASAN) ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  PYTHONPATH=$(CURDIR)/$(SAN_PY) $(PY) -c 'import mcwarp._mcwarp as m; assert "asan" in m.__file__, m.__file__'
+	LD_PRELOAD=$(SAN_LIBASAN) ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+	  PYTHONPATH=$(CURDIR)/$(SAN_PY) $(PY) -m pytest -q -p no:cacheprovider $(SAN_PYTESTS)
+
+# valgrind: the test-c programs themselves (the project's -O3 flags, no extra build) under
+# memcheck, every error fatal, in the reduced mode; valgrind's CPU hides AVX-512, so the
+# dispatch picks a lower level there (test_core prints the level that ran).
+VALGRIND := valgrind -q --error-exitcode=1 --errors-for-leak-kinds=definite --leak-check=full
+valgrind: $(BUILD)/test_core $(NONWARP_TESTS:%=$(BUILD)/test_%)
+	@for t in $(C_TESTS); do \
+	  $(call RUN_LOGGED,valgrind: test_$$t,MCWARP_TEST_QUICK=1 $(VALGRIND) ./$(BUILD)/test_$$t); done
+	@$(call RUN_LOGGED,valgrind: test_core MCWARP_ISA=portable,MCWARP_ISA=portable $(VALGRIND) ./$(BUILD)/test_core)

@@ -8,6 +8,12 @@ contraction off, so results do not depend on the compiler's fusing choices;
 ``-fno-math-errno`` and ``-fno-trapping-math``, which change no result (IEEE
 rounding, NaN and infinity semantics stay) but let sqrt inline and the branch-free
 selects of the warps vectorise.
+
+`make sanitize` sets two variables for its separate, instrumented build (both unset, the
+default, leave the build exactly as above): ``MCWARP_SANITIZE``, compiler flags added to
+the compile and link lines (the Makefile's SAN_FLAGS), and ``MCWARP_OBJECTS``, a static
+library of csrc/ already compiled with them (position-independent), linked instead of
+compiling the module sources a second time.
 """
 import os
 import shlex
@@ -22,6 +28,9 @@ CSRC = os.path.join(ROOT, "csrc")
 SOURCES = sorted(n[:-2] for n in os.listdir(CSRC) if n.endswith(".c"))
 #: Pinned floating-point behaviour, shared with the Makefile's C builds.
 CFLAGS = ["-std=c99", "-O3", "-ffp-contract=off", "-fno-math-errno", "-fno-trapping-math"]
+#: make sanitize's switches (see above); empty for every normal build.
+SANITIZE = shlex.split(os.environ.get("MCWARP_SANITIZE", ""))
+OBJECTS = os.environ.get("MCWARP_OBJECTS", "")
 
 
 def _preprocess(path):
@@ -41,11 +50,15 @@ ffibuilder.cdef(_preprocess(os.path.join(CSRC, "mcwarp", "impl", "protos.h")))
 ffibuilder.set_source(
     "mcwarp._mcwarp",
     '#include "mcwarp/batch.h"\n',
-    sources=[_source(m) for m in SOURCES],
+    sources=[] if OBJECTS else [_source(m) for m in SOURCES],
     include_dirs=[CSRC],
-    extra_compile_args=CFLAGS,
+    extra_compile_args=CFLAGS + SANITIZE,
+    extra_link_args=SANITIZE,
+    extra_objects=[OBJECTS] if OBJECTS else [],
     libraries=["m"],
 )
 
 if __name__ == "__main__":
-    ffibuilder.compile(verbose=True)
+    # `python _build.py [DIR]`: the extension into DIR/mcwarp/ (default: here)
+    import sys
+    ffibuilder.compile(tmpdir=sys.argv[1] if len(sys.argv) > 1 else ".", verbose=True)

@@ -529,6 +529,7 @@ int main(void) {
     check(mcw_function_get(mcw_function_count()) == NULL, "function table bounds", "registry");
     check(mcw_registry_size() > 0 && mcw_registry_get(mcw_registry_size()) == NULL,
           "registry table size and bounds", "registry");
-    printf("%d passed, %d failed\n", passed, failed);
+    printf("test_core: batch kernels at ISA level %s; %d passed, %d failed\n", mcw_isa_name(mcw_isa_get()),
+           passed, failed);
     return failed != 0;
 }

@@ -115,8 +115,8 @@ int main(int argc, char **argv) {
     uint32_t top = bits32(10.2f);
     test_specials();
     test_same_bits();
-    sweep(&w, 0u, top, full ? 1u : 13u);
-    if (!full) sweep(&w, bits32(0.5f), bits32(4.0f), 1u);
+    sweep(&w, 0u, top, full ? 1u : 13u * (uint32_t)test_quick());
+    if (!full) sweep(&w, bits32(0.5f), bits32(4.0f), (uint32_t)test_quick());
     printf("  erfc_f32  %lld points  max %.4f ulp at %.9g  bound %.3f\n", w.n, w.max, w.arg, BOUND);
     snprintf(what, sizeof what, "max error %.4f ulp <= %.3f", w.max, BOUND);
     check(w.max <= BOUND, what, "erfc_f32 sweep");

@@ -199,7 +199,7 @@ static void mod_cases(void) {
             int k;
             for (k = 0; k < 6; ++k) bad += mcw__mod_u32(xs[k], b, m, s) != xs[k] % b;
         }
-        for (i = 0, x = dim; i < 1000000; ++i) {
+        for (i = 0, x = dim; i < 1000000 / (uint32_t)test_quick(); ++i) {
             x = mcw_hash_u32(x + i);
             bad += mcw__mod_u32(x, b, m, s) != x % b;
         }

@@ -351,7 +351,7 @@ static void sweep32(const fn32 *f, const brange *r, size_t nr, int full) {
     if (full) { r = &all; nr = 1; }
     for (size_t k = 0; k < nr; ++k) {
         uint64_t b;
-        for (b = r[k].lo; b <= r[k].hi; b += r[k].step) {
+        for (b = r[k].lo; b <= r[k].hi; b += (uint64_t)r[k].step * (uint64_t)test_quick()) {
             in32[n++] = from32((uint32_t)b);
             if (n == CHUNK) { flush32(f, n, &w); n = 0; }
         }
@@ -396,7 +396,7 @@ static void sweep_atan2_32(void) {
     clock_t t0 = clock();
     size_t n = 0;
     for (int line = 0; line < 4; ++line) {
-        uint32_t step = line == 0 ? 1 : 3;
+        uint32_t step = (line == 0 ? 1 : 3) * (uint32_t)test_quick();
         for (uint32_t b = fb(0x1p-12f); b <= fb(1.0f); b += step) {
             float t = from32(b), one = (line & 1) ? -1.0f : 1.0f;
             in32[n] = line < 2 ? t : one;       /* y */
@@ -405,7 +405,7 @@ static void sweep_atan2_32(void) {
             if (++n == CHUNK) { flush_atan2_32(n, &w); n = 0; }
         }
     }
-    for (long i = 0; i < 20000000L; ++i) {
+    for (long i = 0; i < 20000000L / test_quick(); ++i) {
         float a, b;
         uint64_t r = rnd64();
         switch (r % 4) {
@@ -435,7 +435,7 @@ static void sweep_atan2_32(void) {
 
 /* ------------------------------------------------------------------------------------ */
 /* 3. float64 against long double. */
-static long n64 = 10000000L; /* points per float64 function (--n64 N to change) */
+static long n64 = 10000000L; /* points per float64 function (--n64 N to change; / test_quick()) */
 static double in64[CHUNK], in64b[CHUNK], out64[CHUNK];
 
 static double sample_exp(int expm1) {
@@ -593,6 +593,7 @@ static void tests64(void) {
 /* ------------------------------------------------------------------------------------ */
 /* 4. The same bits on every path. */
 #define NBITS 262144
+static size_t nbits = NBITS; /* the inputs compared (/ test_quick()) */
 static float b32x[NBITS], b32y[NBITS], b32r[NBITS], b32o[NBITS];
 static double b64x[NBITS], b64y[NBITS], b64r[NBITS], b64o[NBITS];
 
@@ -621,34 +622,34 @@ static void same_bits64(const char *name, const char *path, size_t n) {
     check(bad == 0, what, name);
 }
 
-#define BITS1_32(fn) do { vec_##fn(NBITS, b32x, b32r); \
-    sca_##fn(NBITS, b32x, b32o); same_bits32(#fn, "scalar", NBITS); \
-    vlo2_##fn(NBITS, b32x, b32o); same_bits32(#fn, "-O2", NBITS); \
-    if (a2) { avx2_##fn(NBITS, b32x, b32o); same_bits32(#fn, "avx2", NBITS); } \
-    if (a5) { avx512_##fn(NBITS, b32x, b32o); same_bits32(#fn, "avx512", NBITS); } } while (0)
-#define BITS2_32(fn) do { vec_##fn(NBITS, b32x, b32y, b32r); \
-    sca_##fn(NBITS, b32x, b32y, b32o); same_bits32(#fn, "scalar", NBITS); \
-    vlo2_##fn(NBITS, b32x, b32y, b32o); same_bits32(#fn, "-O2", NBITS); \
-    if (a2) { avx2_##fn(NBITS, b32x, b32y, b32o); same_bits32(#fn, "avx2", NBITS); } \
-    if (a5) { avx512_##fn(NBITS, b32x, b32y, b32o); same_bits32(#fn, "avx512", NBITS); } } while (0)
-#define BITS1_64(fn) do { vec_##fn(NBITS, b64x, b64r); \
-    sca_##fn(NBITS, b64x, b64o); same_bits64(#fn, "scalar", NBITS); \
-    vlo2_##fn(NBITS, b64x, b64o); same_bits64(#fn, "-O2", NBITS); \
-    if (a2) { avx2_##fn(NBITS, b64x, b64o); same_bits64(#fn, "avx2", NBITS); } \
-    if (a5) { avx512_##fn(NBITS, b64x, b64o); same_bits64(#fn, "avx512", NBITS); } } while (0)
-#define BITS2_64(fn) do { vec_##fn(NBITS, b64x, b64y, b64r); \
-    sca_##fn(NBITS, b64x, b64y, b64o); same_bits64(#fn, "scalar", NBITS); \
-    vlo2_##fn(NBITS, b64x, b64y, b64o); same_bits64(#fn, "-O2", NBITS); \
-    if (a2) { avx2_##fn(NBITS, b64x, b64y, b64o); same_bits64(#fn, "avx2", NBITS); } \
-    if (a5) { avx512_##fn(NBITS, b64x, b64y, b64o); same_bits64(#fn, "avx512", NBITS); } } while (0)
+#define BITS1_32(fn) do { vec_##fn(nbits, b32x, b32r); \
+    sca_##fn(nbits, b32x, b32o); same_bits32(#fn, "scalar", nbits); \
+    vlo2_##fn(nbits, b32x, b32o); same_bits32(#fn, "-O2", nbits); \
+    if (a2) { avx2_##fn(nbits, b32x, b32o); same_bits32(#fn, "avx2", nbits); } \
+    if (a5) { avx512_##fn(nbits, b32x, b32o); same_bits32(#fn, "avx512", nbits); } } while (0)
+#define BITS2_32(fn) do { vec_##fn(nbits, b32x, b32y, b32r); \
+    sca_##fn(nbits, b32x, b32y, b32o); same_bits32(#fn, "scalar", nbits); \
+    vlo2_##fn(nbits, b32x, b32y, b32o); same_bits32(#fn, "-O2", nbits); \
+    if (a2) { avx2_##fn(nbits, b32x, b32y, b32o); same_bits32(#fn, "avx2", nbits); } \
+    if (a5) { avx512_##fn(nbits, b32x, b32y, b32o); same_bits32(#fn, "avx512", nbits); } } while (0)
+#define BITS1_64(fn) do { vec_##fn(nbits, b64x, b64r); \
+    sca_##fn(nbits, b64x, b64o); same_bits64(#fn, "scalar", nbits); \
+    vlo2_##fn(nbits, b64x, b64o); same_bits64(#fn, "-O2", nbits); \
+    if (a2) { avx2_##fn(nbits, b64x, b64o); same_bits64(#fn, "avx2", nbits); } \
+    if (a5) { avx512_##fn(nbits, b64x, b64o); same_bits64(#fn, "avx512", nbits); } } while (0)
+#define BITS2_64(fn) do { vec_##fn(nbits, b64x, b64y, b64r); \
+    sca_##fn(nbits, b64x, b64y, b64o); same_bits64(#fn, "scalar", nbits); \
+    vlo2_##fn(nbits, b64x, b64y, b64o); same_bits64(#fn, "-O2", nbits); \
+    if (a2) { avx2_##fn(nbits, b64x, b64y, b64o); same_bits64(#fn, "avx2", nbits); } \
+    if (a5) { avx512_##fn(nbits, b64x, b64y, b64o); same_bits64(#fn, "avx512", nbits); } } while (0)
 
 static void test_bits(void) {
     int a2 = have_avx2(), a5 = have_avx512();
     size_t i;
-    printf("bits: vectorised -O3 vs scalar, -O2, avx2%s, avx512%s; %d inputs per function\n",
-           a2 ? "" : " (skipped: this CPU has no AVX2)", a5 ? "" : " (skipped: this CPU has no AVX-512)", NBITS);
+    printf("bits: vectorised -O3 vs scalar, -O2, avx2%s, avx512%s; %zu inputs per function\n",
+           a2 ? "" : " (skipped: this CPU has no AVX2)", a5 ? "" : " (skipped: this CPU has no AVX-512)", nbits);
     /* float32: a quarter random bit patterns, the rest values of each domain */
-    for (i = 0; i < NBITS; ++i) {
+    for (i = 0; i < nbits; ++i) {
         uint64_t r = rnd64();
         b32x[i] = (i & 3) == 0 ? from32((uint32_t)r) : (float)(rnd_sign() * rnd_logu(-150, 8));
         b32y[i] = (i & 3) == 0 ? from32((uint32_t)(r >> 32)) : (float)(rnd_sign() * rnd_logu(-150, 8));
@@ -658,14 +659,14 @@ static void test_bits(void) {
     BITS1_32(log_f32);
     BITS1_32(log1p_f32);
     BITS2_32(atan2_f32);
-    for (i = 0; i < NBITS; ++i) b64x[i] = sample_exp(1);
+    for (i = 0; i < nbits; ++i) b64x[i] = sample_exp(1);
     BITS1_64(exp_f64);
     BITS1_64(expm1_f64);
-    for (i = 0; i < NBITS; ++i) b64x[i] = sample_log();
+    for (i = 0; i < nbits; ++i) b64x[i] = sample_log();
     BITS1_64(log_f64);
-    for (i = 0; i < NBITS; ++i) b64x[i] = sample_log1p();
+    for (i = 0; i < nbits; ++i) b64x[i] = sample_log1p();
     BITS1_64(log1p_f64);
-    for (i = 0; i < NBITS; ++i) sample_atan2(&b64x[i], &b64y[i]);
+    for (i = 0; i < nbits; ++i) sample_atan2(&b64x[i], &b64y[i]);
     BITS2_64(atan2_f64);
 }
 
@@ -676,7 +677,7 @@ static void test_bits(void) {
 static void test_working32(void) {
     double worst[3] = {0, 0, 0};
     char what[160];
-    for (long i = 0; i < 2000000L; ++i) {
+    for (long i = 0; i < 2000000L / test_quick(); ++i) {
         float t = (float)rnd_logu(-149.0, 0.0), c = (float)rnd_logu(-149.0, 0.0);
         double a = (i & 1) ? -(double)(t < 1.0f ? t : 0.5f) : (double)(c <= 1.0f ? c : 1.0f) - 1.0;
         double y1 = -rnd_logu(-60.0, log2(708.0)), y2 = -rnd_logu(-60.0, log2(104.0));
@@ -700,6 +701,8 @@ static void test_working32(void) {
 
 int main(int argc, char **argv) {
     int full = 0;
+    n64 /= test_quick();
+    nbits /= (size_t)test_quick();
     for (int i = 1; i < argc; ++i) {
         if (strcmp(argv[i], "--full") == 0) full = 1;
         if (strcmp(argv[i], "--n64") == 0 && i + 1 < argc) n64 = atol(argv[++i]);

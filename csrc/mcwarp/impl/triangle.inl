@@ -425,16 +425,26 @@ typedef struct MCW_FN(mcw_spherical_triangle) {
     MCW_T angle_v[2];    /* the angles at A and at C (for Girard in the inverse) */
 } MCW_FN(mcw_spherical_triangle);
 
+/* a / b, with IEEE's value when b is +-0 (a * copysign(inf, b): +-inf, and NaN for 0/0 and
+ * NaN/0: the same bits as the division) but without executing a division by zero.  The
+ * spherical triangle's setup flags a degenerate triangle (a vertex at the origin, zero
+ * solid angle, a zero-length edge normal) by the infinities its divisions give and its
+ * isfinite tests; UBSan's float-divide-by-zero (make sanitize) rejects the division itself.
+ * Only the setup uses it (once per triangle, not in a sample loop). */
+static inline MCW_T MCW_FN(mcw__div_ieee)(MCW_T a, MCW_T b) {
+    return b != 0 ? a / b : a * MCW_COPYSIGN((MCW_T)INFINITY, b);
+}
+
 /* B - A for unit A = p0 / r0, B = p1 / r1, from e = p1 - p0 without cancellation:
  * (e - A dr) / r1 = (e - B dr) / r0 with dr = r1 - r0 = e . (p0 + p1) / (r0 + r1), divided
  * by the larger radius, so that the error is ~eps |e| / max(r0, r1) <= 2 eps absolute and
  * relative to |B - A| for nearby vertices (a tiny triangle). */
 static inline MCW_VEC3 MCW_FN(mcw__unit_difference)(MCW_VEC3 e, MCW_VEC3 p0, MCW_VEC3 p1,
                                                     MCW_VEC3 a, MCW_VEC3 b, MCW_T r0, MCW_T r1) {
-    MCW_T dr = MCW_FN(mcw_dot)(e, MCW_FN(mcw__add3)(p0, p1)) / (r0 + r1);
+    MCW_T dr = MCW_FN(mcw__div_ieee)(MCW_FN(mcw_dot)(e, MCW_FN(mcw__add3)(p0, p1)), r0 + r1);
     int far1 = r1 >= r0;
     MCW_VEC3 base = far1 ? a : b;
-    return MCW_FN(mcw__scale3)(MCW_FN(mcw__sub3)(e, MCW_FN(mcw__scale3)(base, dr)), 1 / (far1 ? r1 : r0));
+    return MCW_FN(mcw__scale3)(MCW_FN(mcw__sub3)(e, MCW_FN(mcw__scale3)(base, dr)), MCW_FN(mcw__div_ieee)(1, far1 ? r1 : r0));
 }
 
 /** Prepare a spherical triangle for sampling: the triangle with vertices p0, p1, p2
@@ -504,14 +514,14 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     ok = ok && n0 >= MCW_MIN_NORMAL && n1 >= MCW_MIN_NORMAL && n2 >= MCW_MIN_NORMAL;
     e1 = MCW_FN(mcw__sub3)(p1, p0);
     trip = MCW_FN(mcw__triple_acc)(p0, p1, p2);
-    a = MCW_FN(mcw__scale3)(p0, 1 / r0);
-    b = MCW_FN(mcw__scale3)(p1, 1 / r1);
-    c = MCW_FN(mcw__scale3)(p2, 1 / r2);
+    a = MCW_FN(mcw__scale3)(p0, MCW_FN(mcw__div_ieee)(1, r0));
+    b = MCW_FN(mcw__scale3)(p1, MCW_FN(mcw__div_ieee)(1, r1));
+    c = MCW_FN(mcw__scale3)(p2, MCW_FN(mcw__div_ieee)(1, r2));
     db = MCW_FN(mcw__unit_difference)(e1, p0, p1, a, b, r0, r1);
     /* C - B from p2 - p1 (not dC - dB, which loses the relative precision of a short
      * edge BC far from A) */
     dbc = MCW_FN(mcw__unit_difference)(MCW_FN(mcw__sub3)(p2, p1), p1, p2, b, c, r1, r2);
-    t = trip / r012;
+    t = MCW_FN(mcw__div_ieee)(trip, r012);
     sgn = t < 0 ? MCW_R(-1.0) : MCW_R(1.0);
     abs_t = MCW_FABS(t);
     omega = 2 * MCW_ATAN2(MCW_FABS(trip), vos_den);
@@ -519,9 +529,9 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     out->b = b;
     out->db = db;
     out->omega = omega;
-    out->inv_omega = 1 / omega;
+    out->inv_omega = MCW_FN(mcw__div_ieee)(1, omega);
     out->half_turns = omega * MCW_INV_4PI;
-    out->inv_t = 1 / abs_t;
+    out->inv_t = MCW_FN(mcw__div_ieee)(1, abs_t);
     out->sgn = sgn;
     /* Edge normals from fma-compensated cross products of the (exact, scaled) vertices:
      * accurate to an ulp for tiny triangles and for edges near 180 degrees alike, where
@@ -533,12 +543,12 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     l_ab = MCW_FN(mcw__norm3)(n_ab);
     l_bc = MCW_FN(mcw__norm3)(n_bc);
     l_ca = MCW_FN(mcw__norm3)(n_ca);
-    out->n_ab = MCW_FN(mcw__scale3)(n_ab, sgn / l_ab);
-    out->n_bc = MCW_FN(mcw__scale3)(n_bc, sgn / l_bc);
-    out->n_ca = MCW_FN(mcw__scale3)(n_ca, sgn / l_ca);
-    l_ab = l_ab / (r0 * r1);
-    l_bc = l_bc / (r1 * r2);
-    l_ca = l_ca / (r2 * r0);
+    out->n_ab = MCW_FN(mcw__scale3)(n_ab, MCW_FN(mcw__div_ieee)(sgn, l_ab));
+    out->n_bc = MCW_FN(mcw__scale3)(n_bc, MCW_FN(mcw__div_ieee)(sgn, l_bc));
+    out->n_ca = MCW_FN(mcw__scale3)(n_ca, MCW_FN(mcw__div_ieee)(sgn, l_ca));
+    l_ab = MCW_FN(mcw__div_ieee)(l_ab, r0 * r1);
+    l_bc = MCW_FN(mcw__div_ieee)(l_bc, r1 * r2);
+    l_ca = MCW_FN(mcw__div_ieee)(l_ca, r2 * r0);
     {
         MCW_T q_ab = MCW_FN(mcw_dot)(db, db), q_bc = MCW_FN(mcw_dot)(dbc, dbc);
         /* the tangents along the arcs, from the normals: towards C at A, towards A at C,
@@ -554,12 +564,12 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
         out->across_b[0] = out->n_ab;
         out->across_b[1] = out->n_bc;
         /* cot(c/2) = sin c / (1 - cos c) = 2 sin c / |dB|^2 for the arcs AB and CB */
-        out->cot_half[0] = 2 * l_ab / q_ab;
-        out->cot_half[1] = 2 * l_bc / q_bc;
+        out->cot_half[0] = MCW_FN(mcw__div_ieee)(2 * l_ab, q_ab);
+        out->cot_half[1] = MCW_FN(mcw__div_ieee)(2 * l_bc, q_bc);
         /* the angles at A and at C: sin from |T|, cos from the normals */
-        out->sin_v[0] = abs_t / (l_ab * l_ca);
+        out->sin_v[0] = MCW_FN(mcw__div_ieee)(abs_t, l_ab * l_ca);
         out->cos_v[0] = -MCW_FN(mcw_dot)(out->n_ab, out->n_ca);
-        out->sin_v[1] = abs_t / (l_bc * l_ca);
+        out->sin_v[1] = MCW_FN(mcw__div_ieee)(abs_t, l_bc * l_ca);
         out->cos_v[1] = -MCW_FN(mcw_dot)(out->n_bc, out->n_ca);
         out->angle_v[0] = MCW_ATAN2(out->sin_v[0], out->cos_v[0]);
         out->angle_v[1] = MCW_ATAN2(out->sin_v[1], out->cos_v[1]);
