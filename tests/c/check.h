@@ -18,6 +18,14 @@ static inline long test_quick(void) {
     return q && *q && strcmp(q, "0") != 0 ? 64 : 1;
 }
 
+/* Whether long double arithmetic is wider than double (x87's 64-bit significand).  Under
+ * valgrind it is not: memcheck's virtual CPU rounds x87 arithmetic to double, so the checks
+ * against long double references (float64 accuracy) are skipped there, with a note. */
+static inline int long_double_is_wide(void) {
+    volatile long double one = 1.0L, tiny = 0x1p-60L;
+    return sizeof(long double) > sizeof(double) && one + tiny != one;
+}
+
 static void check(int ok, const char *what, const char *name) {
     if (ok) {
         ++passed;

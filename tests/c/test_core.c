@@ -457,7 +457,7 @@ static void test_sincos_turns(void) {
     char what[128];
     const long double two_pi = 6.283185307179586476925286766559L;
     mcw_pcg32_seed(&rng, 123u, 4u);
-    for (i = 0; i < 2000000; ++i) {
+    for (i = 0; i < 2000000 / test_quick(); ++i) {
         double u = i < 1000 ? i / 999.0 : mcw_pcg32_next_f64(&rng);
         float uf = (float)u;
         float s32, c32;
@@ -472,7 +472,10 @@ static void test_sincos_turns(void) {
     snprintf(what, sizeof what, "float32 within 1.5 ulps of 1 (worst %.3g)", worst32);
     check(worst32 <= 1.5, what, "sincos_turns");
     snprintf(what, sizeof what, "float64 within 1.5 ulps of 1 (worst %.3g)", worst64);
-    check(worst64 <= 1.5, what, "sincos_turns");
+    if (long_double_is_wide())
+        check(worst64 <= 1.5, what, "sincos_turns");
+    else
+        printf("sincos_turns: float64 check skipped: long double is not wider than double here (valgrind)\n");
 }
 
 /* mcw_version is the header's version; mcw_status_string explains every status of

@@ -17,9 +17,29 @@
 static double x[N];
 static float xf[N];
 
+/* Neumaier's compensated sum of v[i] - m (squared if sq): the reference where long
+ * double is no wider than double (valgrind: see long_double_is_wide in check.h). */
+static double neumaier(const double *v, size_t n, double m, int sq) {
+    double s = 0, c = 0;
+    size_t i;
+    for (i = 0; i < n; ++i) {
+        double d = v[i] - m, y = sq ? d * d : d, t = s + y;
+        c += fabs(s) >= fabs(y) ? (s - t) + y : (y - t) + s;
+        s = t;
+    }
+    return s + c;
+}
+
 static void reference(const double *v, size_t n, double *mean, double *var) {
     long double s = 0, q = 0, m;
     size_t i;
+    if (!long_double_is_wide()) {
+        double md = neumaier(v, n, 0.0, 0) / (double)n;
+        md += neumaier(v, n, md, 0) / (double)n; /* the mean's rounding, corrected */
+        *mean = md;
+        *var = neumaier(v, n, md, 1) / (double)(n - 1);
+        return;
+    }
     for (i = 0; i < n; ++i) s += (long double)v[i];
     m = s / n;
     for (i = 0; i < n; ++i) q += ((long double)v[i] - m) * ((long double)v[i] - m);

@@ -713,7 +713,10 @@ int main(int argc, char **argv) {
     sweeps32(full);
     sweep_atan2_32();
     test_working32();
-    tests64();
+    if (long_double_is_wide())
+        tests64();
+    else
+        printf("float64 against long double skipped: long double is not wider than double here (valgrind)\n");
     printf("test_vmath: %d passed, %d failed (%.1f s)\n", passed, failed, seconds(t0));
     return failed != 0;
 }
