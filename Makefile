@@ -377,7 +377,7 @@ sanitize-py: $(VENV)/.built sanitize-build
 	LD_PRELOAD=$(SAN_LIBASAN) ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
 	  PYTHONPATH=$(CURDIR)/$(SAN_PY) $(PY) -c 'import mcwarp._mcwarp as m; assert "asan" in m.__file__, m.__file__'
 	LD_PRELOAD=$(SAN_LIBASAN) ASAN_OPTIONS=detect_leaks=0 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  PYTHONPATH=$(CURDIR)/$(SAN_PY) $(PY) -m pytest -q -p no:cacheprovider $(SAN_PYTESTS)
+	  PYTHONPATH=$(CURDIR)/$(SAN_PY) $(PY) -m pytest -q -s -p no:cacheprovider $(SAN_PYTESTS)
 
 # valgrind: the test-c programs themselves (the project's -O3 flags, no extra build) under
 # memcheck, every error fatal, in the reduced mode; valgrind's CPU hides AVX-512, so the

@@ -50,6 +50,16 @@ static inline MCW_T MCW_FN(mcw__select)(int c, MCW_T a, MCW_T b) {
     return MCW_FN(mcw__from_bits)((MCW_FN(mcw__bits)(a) & m) | (MCW_FN(mcw__bits)(b) & ~m));
 }
 
+/* a / b, with IEEE's value when b is +-0 (a * copysign(inf, b): +-inf, and NaN for 0/0 and
+ * NaN/0: the same bits as the division) but without executing a division by zero.  The
+ * spherical triangle's setup flags a degenerate triangle (a vertex at the origin, zero
+ * solid angle, a zero-length edge normal) by the infinities its divisions give and its
+ * isfinite tests; UBSan's float-divide-by-zero (make sanitize) rejects the division itself.
+ * GGX's cap point divides by |m|, 0 for a zero m (a NaN result by contract). */
+static inline MCW_T MCW_FN(mcw__div_ieee)(MCW_T a, MCW_T b) {
+    return b != 0 ? a / b : a * MCW_COPYSIGN((MCW_T)INFINITY, b);
+}
+
 /* Clamp to [0, 1 - ulp]: the half-open unit interval every inverse returns and every
  * forward map works in.  NaN passes through (both comparisons are false), so bad input
  * stays visible instead of turning into a plausible number. */

@@ -143,7 +143,8 @@ static inline MCW_VEC3 MCW_FN(mcw__ggx_cap_normal)(MCW_VEC2 u, MCW_VEC2 alpha, M
 static inline MCW_T MCW_FN(mcw__ggx_cap_point)(MCW_VEC3 m, MCW_VEC2 alpha, MCW_VEC3 i,
                                                MCW_VEC3 *c, MCW_T *nz) {
     MCW_T x = m.x / alpha.x, y = m.y / alpha.y, len = MCW_SQRT(x * x + y * y + m.z * m.z);
-    MCW_VEC3 n = MCW_FN(mcw_make_vec3)(x / len, y / len, m.z / len);
+    MCW_VEC3 n = MCW_FN(mcw_make_vec3)(MCW_FN(mcw__div_ieee)(x, len), MCW_FN(mcw__div_ieee)(y, len),
+                                       MCW_FN(mcw__div_ieee)(m.z, len)); /* len = 0 for m = 0 */
     MCW_T in = MCW_FN(mcw_dot)(i, n);
     *c = MCW_FN(mcw_make_vec3)(2 * in * n.x - i.x, 2 * in * n.y - i.y, 2 * in * n.z - i.z);
     *nz = n.z;
@@ -184,7 +185,8 @@ static inline MCW_T MCW_FN(mcw_ggx_d)(MCW_VEC3 m, MCW_VEC2 alpha) {
  *  so Lambda is finite (huge) at the horizon.  alpha in [1e-4, 1e4]. */
 static inline MCW_T MCW_FN(mcw_ggx_lambda)(MCW_VEC3 w, MCW_VEC2 alpha) {
     MCW_T n = MCW_SQRT(w.x * w.x + w.y * w.y + w.z * w.z);
-    MCW_VEC3 v = MCW_FN(mcw_make_vec3)(w.x / n, w.y / n, w.z / n);
+    MCW_VEC3 v = MCW_FN(mcw_make_vec3)(MCW_FN(mcw__div_ieee)(w.x, n), MCW_FN(mcw__div_ieee)(w.y, n),
+                                       MCW_FN(mcw__div_ieee)(w.z, n)); /* n = 0 for w = 0 */
     return MCW_FN(mcw__ggx_lambda_pz)(MCW_FN(mcw__ggx_proj)(v, alpha), MCW_FABS(v.z));
 }
 

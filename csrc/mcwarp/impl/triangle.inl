@@ -425,16 +425,6 @@ typedef struct MCW_FN(mcw_spherical_triangle) {
     MCW_T angle_v[2];    /* the angles at A and at C (for Girard in the inverse) */
 } MCW_FN(mcw_spherical_triangle);
 
-/* a / b, with IEEE's value when b is +-0 (a * copysign(inf, b): +-inf, and NaN for 0/0 and
- * NaN/0: the same bits as the division) but without executing a division by zero.  The
- * spherical triangle's setup flags a degenerate triangle (a vertex at the origin, zero
- * solid angle, a zero-length edge normal) by the infinities its divisions give and its
- * isfinite tests; UBSan's float-divide-by-zero (make sanitize) rejects the division itself.
- * Only the setup uses it (once per triangle, not in a sample loop). */
-static inline MCW_T MCW_FN(mcw__div_ieee)(MCW_T a, MCW_T b) {
-    return b != 0 ? a / b : a * MCW_COPYSIGN((MCW_T)INFINITY, b);
-}
-
 /* B - A for unit A = p0 / r0, B = p1 / r1, from e = p1 - p0 without cancellation:
  * (e - A dr) / r1 = (e - B dr) / r0 with dr = r1 - r0 = e . (p0 + p1) / (r0 + r1), divided
  * by the larger radius, so that the error is ~eps |e| / max(r0, r1) <= 2 eps absolute and

@@ -84,7 +84,9 @@ static inline MCW_T MCW_FN(mcw__log1p_ratio)(MCW_T x) {
  * kappa / (2 pi)).  Both sides are computed, then selected: in a batch loop (k invariant)
  * that is a select between two hoisted values. */
 static inline MCW_T MCW_FN(mcw__vmf_r)(MCW_T k, MCW_T em) {
-    MCW_T r = MCW_R(0.5) * (em / k);
+    /* the divisor is 1 where r is not used (|k| < eps), so that k = 0 executes no 0/0
+     * (make sanitize); the same bits otherwise, and k is loop-invariant, so it is hoisted */
+    MCW_T r = MCW_R(0.5) * (em / (MCW_FABS(k) < MCW_EPS ? MCW_R(1.0) : k));
     return MCW_FABS(k) < MCW_EPS ? 1 + k : r;
 }
 
