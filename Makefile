@@ -22,7 +22,7 @@ HEADERS := $(wildcard csrc/mcwarp/*.h csrc/mcwarp/impl/*.h csrc/mcwarp/impl/*.in
 SOURCES := $(ALL_MODULES:%=csrc/%.c) csrc/registry.c
 upper = $(shell echo $(1) | tr a-z A-Z)
 # C tests of the modules that are not registry warps (tests/c/test_<name>.c).
-NONWARP_TESTS := tabulated mis estimator multijitter vmath pointsets erfc
+NONWARP_TESTS := tabulated mis estimator multijitter vmath pointsets erfc fuzz_regress
 SELECT := -DMCW_SELECT_MODULES $(foreach m,$(sort $(MODULES)),-DMCW_HAVE_$(call upper,$(m))=1)
 
 .PHONY: render figures all test test-c test-headers test-select test-py report bench bench-driver bench-peers docs chi2-summary accuracy lib clean \
@@ -318,3 +318,51 @@ uninstall:
 # and by -I csrc, as C99, C11, C++11 and C++17 (tests/test_install.py).
 test-install: $(VENV)/.built
 	$(PY) -m pytest -q tests/test_install.py
+
+# ---- `make fuzz` (FUZZ_SECONDS=60 per harness) and `make fuzz-ci` ---------------------
+# libFuzzer harnesses of tests/fuzz/ (Clang): the library compiled with the pinned flags plus
+# coverage, AddressSanitizer and UndefinedBehaviorSanitizer (float-cast-overflow included,
+# every report fatal), each harness run for FUZZ_SECONDS from its checked-in corpus
+# tests/fuzz/corpus/<harness>/ (read-only: new inputs go to $(FUZZ_BUILD)/new/<harness>).
+# `make fuzz-merge` folds what a run found into the corpus, minimised (-merge=1).
+# See docs/robustness.md, "Fuzzing".
+FUZZ_CC ?= clang
+FUZZ_HARNESSES := $(basename $(notdir $(wildcard tests/fuzz/fuzz_*.c)))
+FUZZ_SECONDS ?= 60
+FUZZ_ARGS ?=
+FUZZ_BUILD := $(BUILD)/fuzz
+FUZZ_SAN := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+FUZZ_CFLAGS := $(CWARN) $(CFLAGS_FP) -g $(FUZZ_SAN)
+FUZZ_OBJ := $(SOURCES:csrc/%.c=$(FUZZ_BUILD)/obj/%.o)
+.PHONY: fuzz fuzz-ci fuzz-build fuzz-merge
+$(FUZZ_BUILD)/obj/%.o: csrc/%.c $(HEADERS)
+	@mkdir -p $(@D)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer-no-link -Icsrc -c $< -o $@
+$(FUZZ_BUILD)/libmcwarp.a: $(FUZZ_OBJ)
+	@rm -f $@
+	ar rcs $@ $(FUZZ_OBJ)
+$(FUZZ_BUILD)/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/*.h $(FUZZ_BUILD)/libmcwarp.a $(HEADERS)
+	$(FUZZ_CC) $(FUZZ_CFLAGS) -fsanitize=fuzzer -Icsrc $< $(FUZZ_BUILD)/libmcwarp.a -lm -o $@
+fuzz-build: $(FUZZ_HARNESSES:%=$(FUZZ_BUILD)/%)
+fuzz: fuzz-build
+	@for h in $(FUZZ_HARNESSES); do \
+	  mkdir -p $(FUZZ_BUILD)/new/$$h tests/fuzz/corpus/$$h; \
+	  echo "fuzz: $$h for $(FUZZ_SECONDS) s"; \
+	  ./$(FUZZ_BUILD)/$$h -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	    -artifact_prefix=$(FUZZ_BUILD)/ $(FUZZ_ARGS) \
+	    $(FUZZ_BUILD)/new/$$h tests/fuzz/corpus/$$h > $(FUZZ_BUILD)/$$h.log 2>&1; rc=$$?; \
+	  grep -E 'INITED|DONE|stat::(number_of_executed_units|average_exec_per_sec|new_units_added)' \
+	    $(FUZZ_BUILD)/$$h.log; \
+	  test $$rc = 0 || { tail -40 $(FUZZ_BUILD)/$$h.log; \
+	    echo "fuzz: $$h FAILED (log: $(FUZZ_BUILD)/$$h.log; reproducer: $(FUZZ_BUILD)/crash-*)"; exit 1; }; \
+	done
+# The short pass of .ci/run: 15 s per harness.
+fuzz-ci:
+	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=15
+fuzz-merge: fuzz-build
+	@for h in $(FUZZ_HARNESSES); do \
+	  mkdir -p $(FUZZ_BUILD)/merged/$$h && rm -f $(FUZZ_BUILD)/merged/$$h/*; \
+	  ./$(FUZZ_BUILD)/$$h -merge=1 $(FUZZ_BUILD)/merged/$$h tests/fuzz/corpus/$$h \
+	    $(FUZZ_BUILD)/new/$$h 2>&1 | tail -1; \
+	  rm -rf tests/fuzz/corpus/$$h && cp -r $(FUZZ_BUILD)/merged/$$h tests/fuzz/corpus/$$h; \
+	done; du -sh tests/fuzz/corpus

@@ -36,8 +36,10 @@
 #define MCW_PARAMS(P)                                                                  \
     P(0, exponent, 1, "", "", "finite and >= 0 (0 gives the uniform hemisphere)")      \
     P(1, axis, 3, "3", "", "three finite numbers, not all zero (normalised once per call)") \
-    P(2, half_angle, 1, "", "", "in radians, 0 < half_angle <= pi")                    \
-    P(3, one_minus_cos, 1, "", "", "1 - cos(half-angle), 0 < one_minus_cos <= 2")      \
+    P(2, half_angle, 1, "", "",                                                    \
+      "in radians, 0 < half_angle <= pi (and >= 2^-62 in float32, 2^-510 in float64)")                    \
+    P(3, one_minus_cos, 1, "", "",                                                 \
+      "1 - cos(half-angle), 0 < one_minus_cos <= 2 (and >= 2^-126 in float32, 2^-1022 in float64)")      \
     P(4, ends, 2, "2", "", "the density at 0 and at 1, any scale: finite, >= 0, not both 0") \
     P(5, corners, 4, "4", "",                                                          \
       "the density at (0,0), (1,0), (0,1), (1,1), any scale: finite, >= 0, not all 0") \

@@ -4,37 +4,39 @@
  * t_max = 1 - cos(alpha) = 2 sin^2(alpha / 2).  The size is given as the half-angle,
  * which float32 holds to full relative precision down to microradians and below; the
  * cosine of a tiny cone (cos_cutoff) would round to 1 and collapse the cone.  Inside,
- * everything works in t.  Valid half-angle: 0 < alpha <= pi (alpha = pi is the whole
- * sphere, pi/2 the hemisphere).  The same caps can be given directly by t_max
+ * everything works in t.  Valid half-angle: 2^-62 (float32; 2^-510 float64) <= alpha <= pi
+ * (alpha = pi is the whole sphere, pi/2 the hemisphere); valid t_max: the smallest normal
+ * (2^-126; 2^-1022) <= t_max <= 2.  Smaller caps were refused once fuzzing found them: their
+ * t_max is 0 or a denormal, and the pdf 1 / (2 pi t_max) Inf or NaN.  The same caps can be given directly by t_max
  * (mcw_square_to_uniform_cap).  In this scalar API a size outside its range gives NaN
  * from every function; the batch API rejects it with a status.
  */
 
 /** 1 - cos(half_angle) = 2 sin^2(half_angle / 2), accurate for tiny angles; NaN for a
- *  half-angle outside (0, pi]. */
+ *  half-angle outside [2 sqrt(min normal), pi] (below, 1 - cos is not a normal number). */
 static inline MCW_T MCW_FN(mcw_cone_one_minus_cos)(MCW_T half_angle) {
     /* the range check selects the argument (sin(NaN) = NaN), not the result: batch loops
      * then hoist the whole computation, which is invariant */
-    MCW_T a = half_angle > 0 && half_angle <= MCW_PI ? half_angle : MCW_NAN;
+    MCW_T a = half_angle >= 2 * MCW_SQRT_MIN && half_angle <= MCW_PI ? half_angle : MCW_NAN;
     MCW_T s = MCW_SIN(MCW_R(0.5) * a);
     return 2 * s * s;
 }
 
-/* Validate a half-angle for the batch kernels: in (0, pi]. */
+/* Validate a half-angle for the batch kernels: in [2 sqrt(min normal), pi]. */
 static inline int MCW_FN(mcw__param_half_angle)(MCW_T in, MCW_T *out) {
     *out = in;
-    return !(in > 0 && in <= MCW_PI);
+    return !(in >= 2 * MCW_SQRT_MIN && in <= MCW_PI);
 }
 
-/* Validate a cap size 1 - cos(alpha) for the batch kernels: in (0, 2]. */
+/* Validate a cap size 1 - cos(alpha) for the batch kernels: in [min normal, 2]. */
 static inline int MCW_FN(mcw__param_one_minus_cos)(MCW_T in, MCW_T *out) {
     *out = in;
-    return !(in > 0 && in <= 2);
+    return !(in >= MCW_MIN_NORMAL && in <= 2);
 }
 
 /* t_max itself if it is a valid cap size, else NaN (so every function gives NaN). */
 static inline MCW_T MCW_FN(mcw__cap_t)(MCW_T one_minus_cos) {
-    return one_minus_cos > 0 && one_minus_cos <= 2 ? one_minus_cos : MCW_NAN;
+    return one_minus_cos >= MCW_MIN_NORMAL && one_minus_cos <= 2 ? one_minus_cos : MCW_NAN;
 }
 
 /* A direction of the cap t <= t_max, given t_max and 2 - t_max (both accurate): t = u.x

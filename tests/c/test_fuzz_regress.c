@@ -1,0 +1,65 @@
+/* tests/c/test_fuzz_regress.c -- the inputs the libFuzzer harnesses of tests/fuzz/ found
+ * to break a documented promise, one check each, kept after the fix (docs/robustness.md,
+ * "Fuzzing").  Run by `make test-c`. */
+#include "mcwarp/batch.h"
+
+#include <float.h>
+#include <math.h>
+
+#include "check.h"
+
+/* fuzz_warps: caps with 1 - cos(half-angle) a denormal (or 0 after rounding a tiny
+ * half-angle) were accepted, and their pdf 1 / (2 pi t) was Inf (NaN at 0), the inverse
+ * NaN.  Now the smallest valid t is the smallest normal, the smallest half-angle
+ * 2 sqrt(min normal); at those limits every sample has a finite pdf > 0. */
+static void cap_limits(void) {
+    static const float u32[2] = {0.0f, 0.0f};
+    static const double u64[2] = {7.68341124e-08, 0.0};
+    const float axis32[3] = {0.0f, 0.6f, 0.8f};
+    const double axis64[3] = {0.0, 0.6, 0.8};
+    float w32[3], p32[1], v32[2];
+    double w64[3], p64[1], v64[2];
+    /* the reproducers: a denormal t, a half-angle whose t underflows */
+    check(mcw_square_to_uniform_cap_f64_n(1, u64, 1.4821969375237396e-323, w64) ==
+              MCW_ERR_PARAM - MCW__PID_one_minus_cos, "denormal t refused (f64)", "cap");
+    check(mcw_square_to_uniform_cap_f32_n(1, u32, 1.1210387714598537e-44f, w32) ==
+              MCW_ERR_PARAM - MCW__PID_one_minus_cos, "denormal t refused (f32)", "cap");
+    check(mcw_square_to_uniform_cap_axis_f32_n(1, u32, 1.4012984643248171e-45f, axis32, w32) ==
+              MCW_ERR_PARAM - MCW__PID_one_minus_cos, "denormal t refused (axis)", "cap_axis");
+    check(mcw_square_to_uniform_cone_f32_n(1, u32, 1.1754943508222875e-38f, w32) ==
+              MCW_ERR_PARAM - MCW__PID_half_angle, "tiny half-angle refused (f32)", "cone");
+    check(mcw_square_to_uniform_cone_axis_f64_n(1, u64, 6.9169190417774516e-323, axis64, w64) ==
+              MCW_ERR_PARAM - MCW__PID_half_angle, "tiny half-angle refused (f64)", "cone_axis");
+    check(mcw_square_to_uniform_cone_pdf_f32_n(1, w32, 1.1754943508222875e-38f, p32) ==
+              MCW_ERR_PARAM - MCW__PID_half_angle, "tiny half-angle refused (pdf)", "cone_pdf");
+    /* the smallest valid sizes work: finite samples with a finite pdf > 0 and u in [0, 1) */
+    check(mcw_square_to_uniform_cap_f32_n(1, u32, FLT_MIN, w32) == MCW_OK &&
+              mcw_square_to_uniform_cap_pdf_f32_n(1, w32, FLT_MIN, p32) == MCW_OK &&
+              isfinite(p32[0]) && p32[0] > 0 &&
+              mcw_uniform_cap_to_square_f32_n(1, w32, FLT_MIN, v32) == MCW_OK && v32[0] >= 0 &&
+              v32[0] < 1 && v32[1] >= 0 && v32[1] < 1,
+          "t = FLT_MIN: finite pdf > 0, u in [0, 1)", "cap");
+    check(mcw_square_to_uniform_cap_f64_n(1, u64, DBL_MIN, w64) == MCW_OK &&
+              mcw_square_to_uniform_cap_pdf_f64_n(1, w64, DBL_MIN, p64) == MCW_OK &&
+              isfinite(p64[0]) && p64[0] > 0 &&
+              mcw_uniform_cap_to_square_f64_n(1, w64, DBL_MIN, v64) == MCW_OK && v64[0] >= 0 &&
+              v64[0] < 1,
+          "t = DBL_MIN: finite pdf > 0, u in [0, 1)", "cap");
+    check(mcw_square_to_uniform_cone_f32_n(1, u32, ldexpf(1.0f, -62), w32) == MCW_OK &&
+              mcw_square_to_uniform_cone_pdf_f32_n(1, w32, ldexpf(1.0f, -62), p32) == MCW_OK &&
+              isfinite(p32[0]) && p32[0] > 0,
+          "half-angle 2^-62: finite pdf > 0 (f32)", "cone");
+    check(mcw_square_to_uniform_cone_axis_f64_n(1, u64, ldexp(1.0, -510), axis64, w64) == MCW_OK &&
+              mcw_square_to_uniform_cone_axis_pdf_f64_n(1, w64, ldexp(1.0, -510), axis64, p64) ==
+                  MCW_OK &&
+              isfinite(p64[0]) && p64[0] > 0,
+          "half-angle 2^-510: finite pdf > 0 (f64, axis)", "cone_axis");
+    check(mcw_square_to_uniform_cone_f32_n(1, u32, ldexpf(1.0f, -63), w32) ==
+              MCW_ERR_PARAM - MCW__PID_half_angle, "half-angle 2^-63 refused (f32)", "cone");
+}
+
+int main(void) {
+    cap_limits();
+    printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
+    return failed != 0;
+}

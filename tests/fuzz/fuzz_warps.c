@@ -1,0 +1,37 @@
+/* tests/fuzz/fuzz_warps.c -- libFuzzer harness over every batch entry point of the
+ * registry (forward maps, pdfs, inverses of MCW_REGISTRY; functions of MCW_FUNCTIONS), in
+ * both precisions.  Build and run: `make fuzz` (docs/robustness.md, "Fuzzing").
+ *
+ * The first byte picks the precision; fuzz_warps_body.h (once per precision) reads the
+ * entry, the call's mode (n = 0 with NULL, NULL with n > 0, an n * dim overflow, or a real
+ * call), n (0..64), the parameters and the input points from the rest, calls the kernel
+ * with buffers of exactly the needed size and checks its status and outputs. */
+#include "mcwarp/batch.h"
+
+#include <float.h>
+#include <math.h>
+
+#include "fuzz_common.h"
+
+enum { FZ_FWD, FZ_PDF, FZ_INV, FZ_FUNC };
+
+#define MCW_PREC 32
+#include "mcwarp/impl/prec_begin.h"
+#include "fuzz_warps_body.h"
+#include "mcwarp/impl/prec_end.h"
+#define MCW_PREC 64
+#include "mcwarp/impl/prec_begin.h"
+#include "fuzz_warps_body.h"
+#include "mcwarp/impl/prec_end.h"
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
+    fz_in in;
+    in.p = data;
+    in.n = size;
+    if (fz_u8(&in) & 1u)
+        fz_run_f64(&in);
+    else
+        fz_run_f32(&in);
+    return 0;
+}
