@@ -58,8 +58,44 @@ static void cap_limits(void) {
               MCW_ERR_PARAM - MCW__PID_half_angle, "half-angle 2^-63 refused (f32)", "cone");
 }
 
+/* fuzz_tabulated: float64 weights whose largest is a denormal (e.g. one weight 2^-1074)
+ * built a table of NaN (1 / wmax overflowed); the weights are now pre-scaled by 2^600. */
+static void denormal_weights(void) {
+    static const double w1[1] = {4.9406564584124654e-324};
+    static const double w3[3] = {4.9406564584124654e-324, 0.0, 1.0e-310};
+    static const double u[2] = {0.25, 0.75};
+    double mem[64], x[2], p[2], v[2], pm[2];
+    int64_t idx[2] = {0, 2};
+    size_t size = sizeof mem;
+    check(mcw_alias_table_build_f64_n(mem, size, w1, 1) == MCW_OK &&
+              mcw_alias_table_pmf_f64_n(mem, size, 1, idx, pm) == MCW_OK && pm[0] == 1.0,
+          "alias table of one denormal weight: pmf 1", "alias");
+    check(mcw_alias_table_build_f64_n(mem, size, w3, 3) == MCW_OK &&
+              mcw_alias_table_sample_f64_n(mem, size, 2, u, idx) == MCW_OK && idx[0] == 2 &&
+              idx[1] == 2 && mcw_alias_table_pmf_f64_n(mem, size, 2, idx, pm) == MCW_OK &&
+              isfinite(pm[0]) && pm[0] > 0.99,
+          "alias table of denormal weights: samples the heavy one", "alias");
+    check(mcw_distribution1d_build_f64_n(mem, size, w3, 3, 0.0, 1.0) == MCW_OK &&
+              mcw_distribution1d_sample_f64_n(mem, size, 2, u, x) == MCW_OK &&
+              mcw_distribution1d_pdf_f64_n(mem, size, 2, x, p) == MCW_OK &&
+              mcw_distribution1d_invert_f64_n(mem, size, 2, x, v) == MCW_OK && isfinite(p[0]) &&
+              p[0] > 0 && isfinite(p[1]) && p[1] > 0 && v[0] >= 0 && v[0] < 1,
+          "1-D table of denormal weights: finite pdf > 0 at its samples", "distribution1d");
+    check(mcw_distribution1d_linear_build_f64_n(mem, size, w3, 3, 0.0, 1.0) == MCW_OK &&
+              mcw_distribution1d_linear_sample_f64_n(mem, size, 2, u, x) == MCW_OK &&
+              mcw_distribution1d_linear_pdf_f64_n(mem, size, 2, x, p) == MCW_OK &&
+              isfinite(p[0]) && p[0] > 0 && isfinite(p[1]) && p[1] > 0,
+          "linear table of denormal values: finite pdf > 0 at its samples", "distribution1d_linear");
+    check(mcw_distribution2d_build_f64_n(mem, size, w3, 3, 1) == MCW_OK &&
+              mcw_distribution2d_sample_f64_n(mem, size, 1, u, x) == MCW_OK &&
+              mcw_distribution2d_pdf_f64_n(mem, size, 1, x, p) == MCW_OK && isfinite(x[1]) &&
+              isfinite(p[0]) && p[0] > 0,
+          "2-D table of denormal weights: finite pdf > 0 at its sample", "distribution2d");
+}
+
 int main(void) {
     cap_limits();
+    denormal_weights();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

@@ -11,7 +11,7 @@
 /* The edge values: zeros, one and its neighbours, the smallest denormal and normal, the
  * largest finite, infinities, NaN, and ordinary values of several scales. */
 #define FZ_NSPECIAL 40
-static MCW_T MCW_FN(fz_special)(unsigned k) {
+static inline MCW_T MCW_FN(fz_special)(unsigned k) {
     const MCW_T denorm = MCW_MIN_NORMAL * MCW_EPS; /* 2^-149 / 2^-1074 */
     switch (k % FZ_NSPECIAL) {
     case 0: return 0;
@@ -58,13 +58,13 @@ static MCW_T MCW_FN(fz_special)(unsigned k) {
 }
 
 /* A uniform real in [0, 1) from 32 bits (exactly representable: 24 or 32 bits). */
-static MCW_T MCW_FN(fz_unit)(fz_in *in) {
+static inline MCW_T MCW_FN(fz_unit)(fz_in *in) {
     return (MCW_T)(fz_u32(in) >> (32 - MCW_U32_BITS)) * MCW_U32_SCALE;
 }
 
 /* One real: ordinary in [0, 1), an edge value, a raw bit pattern, a small integer, an
  * ordinary value of random scale and sign, or a few ulps from 0 or 1. */
-static MCW_T MCW_FN(fz_value)(fz_in *in) {
+static inline MCW_T MCW_FN(fz_value)(fz_in *in) {
     unsigned mode = fz_u8(in);
     if (mode < 96) return MCW_FN(fz_unit)(in);
     if (mode < 160) return MCW_FN(fz_special)(fz_u8(in));
@@ -93,7 +93,7 @@ static MCW_T MCW_FN(fz_value)(fz_in *in) {
 
 /* A point of dim reals; with some bytes asking for it, a 3-vector is normalised (so
  * directions near the unit sphere are common) or given a chosen length. */
-static void MCW_FN(fz_point)(fz_in *in, MCW_T *v, int dim) {
+static inline void MCW_FN(fz_point)(fz_in *in, MCW_T *v, int dim) {
     int k;
     unsigned mode = fz_u8(in);
     for (k = 0; k < dim; ++k) v[k] = MCW_FN(fz_value)(in);

@@ -32,25 +32,34 @@ static inline int MCW_FN(mcw__tab_check)(const MCW_T *w, size_t n, double *wmax)
     return MCW_OK;
 }
 
-/* Compensated sum of w[i] * inv over n weights, in float64. */
-static inline double MCW_FN(mcw__tab_sum)(const MCW_T *w, size_t n, double inv) {
+/* The weights are scaled by pre * inv, inv = 1 / (wmax * pre): pre is 1 (so w * pre * inv
+ * is w * inv, bit for bit) unless the largest weight is a float64 denormal, whose 1 / wmax
+ * overflows (found by fuzzing: every pmf and cdf was NaN); then pre = 2^600, which scales
+ * the weights exactly. */
+static inline double MCW_FN(mcw__tab_pre)(double wmax) {
+    return wmax < DBL_MIN ? 0x1p600 : 1.0;
+}
+
+/* Compensated sum of w[i] * pre * inv over n weights, in float64. */
+static inline double MCW_FN(mcw__tab_sum)(const MCW_T *w, size_t n, double pre, double inv) {
     size_t i;
     double s = 0.0, c = 0.0;
-    for (i = 0; i < n; ++i) mcw__neumaier_add_f64(&s, &c, (double)w[i] * inv);
+    for (i = 0; i < n; ++i) mcw__neumaier_add_f64(&s, &c, (double)w[i] * pre * inv);
     return s + c;
 }
 
-/* cdf[0..n] of n weights scaled by inv, whose compensated sum is total (> 0): the running
+/* cdf[0..n] of n weights scaled by pre * inv, whose compensated sum is total (> 0): the running
  * compensated prefix over total, rounded once; cdf[0] = 0, cdf[n] = 1, monotone, and a
  * zero weight repeats the previous value exactly. */
-static inline void MCW_FN(mcw__tab_fill_cdf)(const MCW_T *w, size_t n, double inv, double total,
+static inline void MCW_FN(mcw__tab_fill_cdf)(const MCW_T *w, size_t n, double pre, double inv,
+                                             double total,
                                              MCW_T *cdf) {
     size_t i;
     double s = 0.0, c = 0.0;
     cdf[0] = MCW_R(0.0);
     for (i = 0; i < n; ++i) {
         MCW_T v;
-        mcw__neumaier_add_f64(&s, &c, (double)w[i] * inv);
+        mcw__neumaier_add_f64(&s, &c, (double)w[i] * pre * inv);
         v = (MCW_T)((s + c) / total);
         if (w[i] == 0 || v < cdf[i]) v = cdf[i];
         cdf[i + 1] = v > MCW_R(1.0) ? MCW_R(1.0) : v;
@@ -157,15 +166,16 @@ static inline size_t MCW_FN(mcw_distribution1d_size)(size_t n) {
 static inline int MCW_FN(mcw_distribution1d_build)(void *mem, size_t size, const MCW_T *weights,
                                                   size_t n, MCW_T a, MCW_T b) {
     size_t need = MCW_FN(mcw_distribution1d_size)(n);
-    double wmax = 0.0, inv, total;
+    double wmax = 0.0, pre, inv, total;
     int st = mcw__tab_memory(mem, size, need);
     if (st == MCW_OK && !weights) st = MCW_ERR_NULL;
     if (st == MCW_OK) st = MCW_FN(mcw__tab_range)(a, b, n);
     if (st == MCW_OK) st = MCW_FN(mcw__tab_check)(weights, n, &wmax);
     if (st != MCW_OK) return st;
-    inv = 1.0 / wmax;
-    total = MCW_FN(mcw__tab_sum)(weights, n, inv);
-    MCW_FN(mcw__tab_fill_cdf)(weights, n, inv, total, MCW__TAB_CDF_W(mem));
+    pre = MCW_FN(mcw__tab_pre)(wmax);
+    inv = 1.0 / (wmax * pre);
+    total = MCW_FN(mcw__tab_sum)(weights, n, pre, inv);
+    MCW_FN(mcw__tab_fill_cdf)(weights, n, pre, inv, total, MCW__TAB_CDF_W(mem));
     MCW_FN(mcw__tab_header)(mem, MCW_TABLE_KIND_1D, n, 1, need, (double)a, (double)b, (double)n,
                             total * wmax * (((double)b - (double)a) / (double)n));
     return MCW_OK;
@@ -266,23 +276,24 @@ static inline int MCW_FN(mcw_distribution1d_linear_build)(void *mem, size_t size
                                                          const MCW_T *values, size_t n,
                                                          MCW_T a, MCW_T b) {
     size_t need = MCW_FN(mcw_distribution1d_linear_size)(n), k;
-    double wmax = 0.0, inv, total, s = 0.0, c = 0.0, scale;
+    double wmax = 0.0, pre, inv, total, s = 0.0, c = 0.0, scale;
     MCW_T *cdf, *ends;
     int st = mcw__tab_memory(mem, size, need);
     if (st == MCW_OK && !values) st = MCW_ERR_NULL;
     if (st == MCW_OK) st = MCW_FN(mcw__tab_range)(a, b, n - 1);
     if (st == MCW_OK) st = MCW_FN(mcw__tab_check)(values, n, &wmax);
     if (st != MCW_OK) return st;
-    inv = 1.0 / wmax;
+    pre = MCW_FN(mcw__tab_pre)(wmax);
+    inv = 1.0 / (wmax * pre);
     cdf = MCW__TAB_CDF_W(mem);
     ends = cdf + n;
     for (k = 0; k + 1 < n; ++k)
-        mcw__neumaier_add_f64(&s, &c, 0.5 * ((double)values[k] * inv + (double)values[k + 1] * inv));
+        mcw__neumaier_add_f64(&s, &c, 0.5 * ((double)values[k] * pre * inv + (double)values[k + 1] * pre * inv));
     total = s + c;
     s = c = 0.0;
     cdf[0] = MCW_R(0.0);
     for (k = 0; k + 1 < n; ++k) {
-        double m = 0.5 * ((double)values[k] * inv + (double)values[k + 1] * inv);
+        double m = 0.5 * ((double)values[k] * pre * inv + (double)values[k + 1] * pre * inv);
         MCW_T v;
         mcw__neumaier_add_f64(&s, &c, m);
         v = (MCW_T)((s + c) / total);
@@ -293,7 +304,7 @@ static inline int MCW_FN(mcw_distribution1d_linear_build)(void *mem, size_t size
     scale = (double)(n - 1) / ((double)b - (double)a);
     for (k = 0; k + 1 < n; ++k) {
         double p = (double)cdf[k + 1] - (double)cdf[k];
-        double l = (double)values[k] * inv, r = (double)values[k + 1] * inv;
+        double l = (double)values[k] * pre * inv, r = (double)values[k + 1] * pre * inv;
         if (p > 0.0 && l + r > 0.0) {
             ends[2 * k] = (MCW_T)(2.0 * p * scale * (l / (l + r)));
             ends[2 * k + 1] = (MCW_T)(2.0 * p * scale * (r / (l + r)));
@@ -418,24 +429,25 @@ static inline size_t MCW_FN(mcw_distribution2d_size)(size_t nx, size_t ny) {
 static inline int MCW_FN(mcw_distribution2d_build)(void *mem, size_t size, const MCW_T *image,
                                                   size_t nx, size_t ny) {
     size_t need = MCW_FN(mcw_distribution2d_size)(nx, ny), i, j;
-    double wmax = 0.0, inv, total, s = 0.0, c = 0.0;
+    double wmax = 0.0, pre, inv, total, s = 0.0, c = 0.0;
     MCW_T *marg, *cond;
     int st = mcw__tab_memory(mem, size, need);
     if (st == MCW_OK && !image) st = MCW_ERR_NULL;
     if (st == MCW_OK) st = MCW_FN(mcw__tab_check)(image, nx * ny, &wmax);
     if (st != MCW_OK) return st;
-    inv = 1.0 / wmax;
+    pre = MCW_FN(mcw__tab_pre)(wmax);
+    inv = 1.0 / (wmax * pre);
     marg = MCW__TAB_CDF_W(mem);
     cond = marg + ny + 1;
-    for (j = 0; j < ny; ++j) mcw__neumaier_add_f64(&s, &c, MCW_FN(mcw__tab_sum)(image + j * nx, nx, inv));
+    for (j = 0; j < ny; ++j) mcw__neumaier_add_f64(&s, &c, MCW_FN(mcw__tab_sum)(image + j * nx, nx, pre, inv));
     total = s + c;
     s = c = 0.0;
     marg[0] = MCW_R(0.0);
     for (j = 0; j < ny; ++j) {
-        double row = MCW_FN(mcw__tab_sum)(image + j * nx, nx, inv);
+        double row = MCW_FN(mcw__tab_sum)(image + j * nx, nx, pre, inv);
         MCW_T *cj = cond + j * (nx + 1), v;
         if (row > 0.0) {
-            MCW_FN(mcw__tab_fill_cdf)(image + j * nx, nx, inv, row, cj);
+            MCW_FN(mcw__tab_fill_cdf)(image + j * nx, nx, pre, inv, row, cj);
         } else {
             for (i = 0; i <= nx; ++i) cj[i] = (MCW_T)((double)i / (double)nx);
         }
@@ -533,22 +545,23 @@ static inline size_t MCW_FN(mcw_alias_table_size)(size_t n) {
 static inline int MCW_FN(mcw_alias_table_build)(void *mem, size_t size, const MCW_T *weights,
                                                size_t n) {
     size_t need = MCW_FN(mcw_alias_table_size)(n), i, j, k, last_heavy;
-    double wmax = 0.0, inv, total, f, w;
+    double wmax = 0.0, pre, inv, total, f, w;
     MCW_T *q, *pmf;
     uint32_t *alias;
     int st = mcw__tab_memory(mem, size, need);
     if (st == MCW_OK && !weights) st = MCW_ERR_NULL;
     if (st == MCW_OK) st = MCW_FN(mcw__tab_check)(weights, n, &wmax);
     if (st != MCW_OK) return st;
-    inv = 1.0 / wmax;
-    total = MCW_FN(mcw__tab_sum)(weights, n, inv);
+    pre = MCW_FN(mcw__tab_pre)(wmax);
+    inv = 1.0 / (wmax * pre);
+    total = MCW_FN(mcw__tab_sum)(weights, n, pre, inv);
     f = (double)n / total;
     q = MCW__TAB_CDF_W(mem);
     pmf = q + n;
     alias = (uint32_t *)(void *)(pmf + n);
-#define MCW__TAB_P(idx) ((double)weights[idx] * inv * f)
+#define MCW__TAB_P(idx) ((double)weights[idx] * pre * inv * f)
     for (k = 0; k < n; ++k) {
-        pmf[k] = (MCW_T)((double)weights[k] * inv / total);
+        pmf[k] = (MCW_T)((double)weights[k] * pre * inv / total);
         q[k] = MCW_R(-1.0); /* unassigned */
         alias[k] = (uint32_t)k;
     }
