@@ -124,7 +124,10 @@ def as_real_array(x, name, fname, dtype=None):
     argument, rather than converted with a silent loss.
     """
     if dtype is not None:
-        dt = np.dtype(dtype)
+        try:
+            dt = np.dtype(dtype)
+        except TypeError:  # not a dtype at all ('bogus'): name the argument (found by fuzzing)
+            raise TypeError(f"{fname}: dtype must be float32 or float64, got {dtype!r}") from None
         if dt not in _TAGS:
             raise TypeError(f"{fname}: dtype must be float32 or float64, got {dt}")
     arr = np.asarray(x)
