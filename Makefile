@@ -324,7 +324,8 @@ test-install: $(VENV)/.built
 # coverage, AddressSanitizer and UndefinedBehaviorSanitizer (float-cast-overflow included,
 # every report fatal), each harness run for FUZZ_SECONDS from its checked-in corpus
 # tests/fuzz/corpus/<harness>/ (read-only: new inputs go to $(FUZZ_BUILD)/new/<harness>).
-# `make fuzz-merge` folds what a run found into the corpus, minimised (-merge=1).
+# `make fuzz-merge` folds what a run found into the corpus, minimised (-merge=1, keeping one
+# input per new coverage edge: without hit counters the corpus stays a few thousand tiny files).
 # See docs/robustness.md, "Fuzzing".
 FUZZ_CC ?= clang
 FUZZ_HARNESSES := $(basename $(notdir $(wildcard tests/fuzz/fuzz_*.c)))
@@ -356,13 +357,13 @@ fuzz: fuzz-build
 	  test $$rc = 0 || { tail -40 $(FUZZ_BUILD)/$$h.log; \
 	    echo "fuzz: $$h FAILED (log: $(FUZZ_BUILD)/$$h.log; reproducer: $(FUZZ_BUILD)/crash-*)"; exit 1; }; \
 	done
-# The short pass of .ci/run: 15 s per harness.
+# The short pass of .ci/run: 15 s per harness (about 1 minute in all once built).
 fuzz-ci:
 	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=15
 fuzz-merge: fuzz-build
 	@for h in $(FUZZ_HARNESSES); do \
 	  mkdir -p $(FUZZ_BUILD)/merged/$$h && rm -f $(FUZZ_BUILD)/merged/$$h/*; \
-	  ./$(FUZZ_BUILD)/$$h -merge=1 $(FUZZ_BUILD)/merged/$$h tests/fuzz/corpus/$$h \
+	  ./$(FUZZ_BUILD)/$$h -merge=1 -use_counters=0 -use_cmp=0 $(FUZZ_BUILD)/merged/$$h tests/fuzz/corpus/$$h \
 	    $(FUZZ_BUILD)/new/$$h 2>&1 | tail -1; \
 	  rm -rf tests/fuzz/corpus/$$h && cp -r $(FUZZ_BUILD)/merged/$$h tests/fuzz/corpus/$$h; \
 	done; du -sh tests/fuzz/corpus
