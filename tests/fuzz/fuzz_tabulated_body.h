@@ -151,7 +151,10 @@ static void MCW_FN(fzt_run)(fz_in *in) {
                           v[i] >= 0 && v[i] < 1))
                         FZ_FAIL("sample_discrete_f%d: index %lld, prob %g, u' %g (u = %g)",
                                 MCW_PREC, (long long)idx[i], (double)y[i], (double)v[i], (double)u[i]);
-                for (i = 0; i < np; ++i) idx[i] = (int64_t)(fz_u64(in) >> (fz_u8(in) % 64u)) - 8;
+                for (i = 0; i < np; ++i) { /* any index: negative, past the end, huge */
+                    uint64_t r = fz_u64(in);
+                    idx[i] = (int64_t)((r >> (fz_u8(in) % 64u)) - 8u);
+                }
                 s = MCW_FN_N(mcw_distribution1d_pmf)(mem, size, np, idx, y);
                 FZT_POINT_STATUS("pmf", s);
                 for (i = 0; i < np; ++i)
