@@ -37,7 +37,7 @@ static inline int MCW_FN(mcw__tab_check)(const MCW_T *w, size_t n, double *wmax)
  * overflows (found by fuzzing: every pmf and cdf was NaN); then pre = 2^600, which scales
  * the weights exactly. */
 static inline double MCW_FN(mcw__tab_pre)(double wmax) {
-    return wmax < DBL_MIN ? 0x1p600 : 1.0;
+    return wmax < DBL_MIN ? ldexp(1.0, 600) : 1.0; /* no hex literal: C++11 includes this */
 }
 
 /* Compensated sum of w[i] * pre * inv over n weights, in float64. */
