@@ -21,7 +21,8 @@ static int mcw__tab_valid(const void *table, size_t size, unsigned kind, int pre
     size_t i;                                                                               \
     int bad = 0, st = mcw__tab_valid(table, size, kind, MCW_PREC);                          \
     if (st != MCW_OK) return st;                                                            \
-    if ((uint64_t)(size_expr) != h->bytes) return MCW_ERR_TABLE;                            \
+    /* bytes 0: counts whose size overflows (a forged header; found by fuzzing) */         \
+    if ((uint64_t)(size_expr) != h->bytes || h->bytes == 0) return MCW_ERR_TABLE;           \
     if (n == 0) return MCW_OK;                                                              \
     if (n > (size_t)-1 / 4u) return MCW_ERR_SIZE;
 

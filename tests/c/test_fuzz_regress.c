@@ -2,6 +2,7 @@
  * to break a documented promise, one check each, kept after the fix (docs/robustness.md,
  * "Fuzzing").  Run by `make test-c`. */
 #include "mcwarp/batch.h"
+#include "mcwarp/tabulated.h"
 
 #include <float.h>
 #include <math.h>
@@ -93,7 +94,25 @@ static void denormal_weights(void) {
           "2-D table of denormal weights: finite pdf > 0 at its sample", "distribution2d");
 }
 
+/* fuzz_tabulated: a forged header (the right tag, counts whose table size overflows, so
+ * mcw_<kind>_size is 0, recorded bytes 0) passed the table check, and sampling read far
+ * past the memory (SEGV); recorded size 0 is now refused. */
+static void forged_header(void) {
+    double mem[12] = {0};
+    mcw_table_header *h = (mcw_table_header *)(void *)mem;
+    const float u[2] = {0.5f, 0.5f};
+    float out[2];
+    h->tag = MCW_TABLE_TAG(MCW_TABLE_KIND_2D, 32);
+    h->n = 0xfffffffau;
+    h->m = 0xfffffffau;
+    h->bytes = 0;
+    check(mcw_distribution2d_size_f32_n(0xfffffffau, 0xfffffffau) == 0 &&
+              mcw_distribution2d_sample_f32_n(mem, sizeof mem, 1, u, out) == MCW_ERR_TABLE,
+          "forged 2-D header with overflowing size refused", "distribution2d");
+}
+
 int main(void) {
+    forged_header();
     cap_limits();
     denormal_weights();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
