@@ -131,7 +131,10 @@ def real_dtype(x, name, fname, dtype=None):
     """``np.asarray(x)`` (no copy of an ndarray) and the dtype as_real_array converts it
     to, so that shapes can be checked before a copy is made."""
     if dtype is not None:
-        dt = np.dtype(dtype)
+        try:
+            dt = np.dtype(dtype)
+        except TypeError:  # not a dtype at all ('bogus'): name the argument (found by fuzzing)
+            raise TypeError(f"{fname}: dtype must be float32 or float64, got {dtype!r}") from None
         if dt not in _TAGS:
             raise TypeError(f"{fname}: dtype must be float32 or float64, got {dt}")
     arr = np.asarray(x)

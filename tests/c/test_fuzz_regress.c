@@ -1,0 +1,120 @@
+/* tests/c/test_fuzz_regress.c -- the inputs the libFuzzer harnesses of tests/fuzz/ found
+ * to break a documented promise, one check each, kept after the fix (docs/robustness.md,
+ * "Fuzzing").  Run by `make test-c`. */
+#include "mcwarp/batch.h"
+#include "mcwarp/tabulated.h"
+
+#include <float.h>
+#include <math.h>
+
+#include "check.h"
+
+/* fuzz_warps: caps with 1 - cos(half-angle) a denormal (or 0 after rounding a tiny
+ * half-angle) were accepted, and their pdf 1 / (2 pi t) was Inf (NaN at 0), the inverse
+ * NaN.  Now the smallest valid t is the smallest normal, the smallest half-angle
+ * 2 sqrt(min normal); at those limits every sample has a finite pdf > 0. */
+static void cap_limits(void) {
+    static const float u32[2] = {0.0f, 0.0f};
+    static const double u64[2] = {7.68341124e-08, 0.0};
+    const float axis32[3] = {0.0f, 0.6f, 0.8f};
+    const double axis64[3] = {0.0, 0.6, 0.8};
+    float w32[3], p32[1], v32[2];
+    double w64[3], p64[1], v64[2];
+    /* the reproducers: a denormal t, a half-angle whose t underflows */
+    check(mcw_square_to_uniform_cap_f64_n(1, u64, 1.4821969375237396e-323, w64) ==
+              MCW_ERR_PARAM - MCW__PID_one_minus_cos, "denormal t refused (f64)", "cap");
+    check(mcw_square_to_uniform_cap_f32_n(1, u32, 1.1210387714598537e-44f, w32) ==
+              MCW_ERR_PARAM - MCW__PID_one_minus_cos, "denormal t refused (f32)", "cap");
+    check(mcw_square_to_uniform_cap_axis_f32_n(1, u32, 1.4012984643248171e-45f, axis32, w32) ==
+              MCW_ERR_PARAM - MCW__PID_one_minus_cos, "denormal t refused (axis)", "cap_axis");
+    check(mcw_square_to_uniform_cone_f32_n(1, u32, 1.1754943508222875e-38f, w32) ==
+              MCW_ERR_PARAM - MCW__PID_half_angle, "tiny half-angle refused (f32)", "cone");
+    check(mcw_square_to_uniform_cone_axis_f64_n(1, u64, 6.9169190417774516e-323, axis64, w64) ==
+              MCW_ERR_PARAM - MCW__PID_half_angle, "tiny half-angle refused (f64)", "cone_axis");
+    check(mcw_square_to_uniform_cone_pdf_f32_n(1, w32, 1.1754943508222875e-38f, p32) ==
+              MCW_ERR_PARAM - MCW__PID_half_angle, "tiny half-angle refused (pdf)", "cone_pdf");
+    /* the smallest valid sizes work: finite samples with a finite pdf > 0 and u in [0, 1) */
+    check(mcw_square_to_uniform_cap_f32_n(1, u32, FLT_MIN, w32) == MCW_OK &&
+              mcw_square_to_uniform_cap_pdf_f32_n(1, w32, FLT_MIN, p32) == MCW_OK &&
+              isfinite(p32[0]) && p32[0] > 0 &&
+              mcw_uniform_cap_to_square_f32_n(1, w32, FLT_MIN, v32) == MCW_OK && v32[0] >= 0 &&
+              v32[0] < 1 && v32[1] >= 0 && v32[1] < 1,
+          "t = FLT_MIN: finite pdf > 0, u in [0, 1)", "cap");
+    check(mcw_square_to_uniform_cap_f64_n(1, u64, DBL_MIN, w64) == MCW_OK &&
+              mcw_square_to_uniform_cap_pdf_f64_n(1, w64, DBL_MIN, p64) == MCW_OK &&
+              isfinite(p64[0]) && p64[0] > 0 &&
+              mcw_uniform_cap_to_square_f64_n(1, w64, DBL_MIN, v64) == MCW_OK && v64[0] >= 0 &&
+              v64[0] < 1,
+          "t = DBL_MIN: finite pdf > 0, u in [0, 1)", "cap");
+    check(mcw_square_to_uniform_cone_f32_n(1, u32, ldexpf(1.0f, -62), w32) == MCW_OK &&
+              mcw_square_to_uniform_cone_pdf_f32_n(1, w32, ldexpf(1.0f, -62), p32) == MCW_OK &&
+              isfinite(p32[0]) && p32[0] > 0,
+          "half-angle 2^-62: finite pdf > 0 (f32)", "cone");
+    check(mcw_square_to_uniform_cone_axis_f64_n(1, u64, ldexp(1.0, -510), axis64, w64) == MCW_OK &&
+              mcw_square_to_uniform_cone_axis_pdf_f64_n(1, w64, ldexp(1.0, -510), axis64, p64) ==
+                  MCW_OK &&
+              isfinite(p64[0]) && p64[0] > 0,
+          "half-angle 2^-510: finite pdf > 0 (f64, axis)", "cone_axis");
+    check(mcw_square_to_uniform_cone_f32_n(1, u32, ldexpf(1.0f, -63), w32) ==
+              MCW_ERR_PARAM - MCW__PID_half_angle, "half-angle 2^-63 refused (f32)", "cone");
+}
+
+/* fuzz_tabulated: float64 weights whose largest is a denormal (e.g. one weight 2^-1074)
+ * built a table of NaN (1 / wmax overflowed); the weights are now pre-scaled by 2^600. */
+static void denormal_weights(void) {
+    static const double w1[1] = {4.9406564584124654e-324};
+    static const double w3[3] = {4.9406564584124654e-324, 0.0, 1.0e-310};
+    static const double u[2] = {0.25, 0.75};
+    double mem[64], x[2], p[2], v[2], pm[2];
+    int64_t idx[2] = {0, 2};
+    size_t size = sizeof mem;
+    check(mcw_alias_table_build_f64_n(mem, size, w1, 1) == MCW_OK &&
+              mcw_alias_table_pmf_f64_n(mem, size, 1, idx, pm) == MCW_OK && pm[0] == 1.0,
+          "alias table of one denormal weight: pmf 1", "alias");
+    check(mcw_alias_table_build_f64_n(mem, size, w3, 3) == MCW_OK &&
+              mcw_alias_table_sample_f64_n(mem, size, 2, u, idx) == MCW_OK && idx[0] == 2 &&
+              idx[1] == 2 && mcw_alias_table_pmf_f64_n(mem, size, 2, idx, pm) == MCW_OK &&
+              isfinite(pm[0]) && pm[0] > 0.99,
+          "alias table of denormal weights: samples the heavy one", "alias");
+    check(mcw_distribution1d_build_f64_n(mem, size, w3, 3, 0.0, 1.0) == MCW_OK &&
+              mcw_distribution1d_sample_f64_n(mem, size, 2, u, x) == MCW_OK &&
+              mcw_distribution1d_pdf_f64_n(mem, size, 2, x, p) == MCW_OK &&
+              mcw_distribution1d_invert_f64_n(mem, size, 2, x, v) == MCW_OK && isfinite(p[0]) &&
+              p[0] > 0 && isfinite(p[1]) && p[1] > 0 && v[0] >= 0 && v[0] < 1,
+          "1-D table of denormal weights: finite pdf > 0 at its samples", "distribution1d");
+    check(mcw_distribution1d_linear_build_f64_n(mem, size, w3, 3, 0.0, 1.0) == MCW_OK &&
+              mcw_distribution1d_linear_sample_f64_n(mem, size, 2, u, x) == MCW_OK &&
+              mcw_distribution1d_linear_pdf_f64_n(mem, size, 2, x, p) == MCW_OK &&
+              isfinite(p[0]) && p[0] > 0 && isfinite(p[1]) && p[1] > 0,
+          "linear table of denormal values: finite pdf > 0 at its samples", "distribution1d_linear");
+    check(mcw_distribution2d_build_f64_n(mem, size, w3, 3, 1) == MCW_OK &&
+              mcw_distribution2d_sample_f64_n(mem, size, 1, u, x) == MCW_OK &&
+              mcw_distribution2d_pdf_f64_n(mem, size, 1, x, p) == MCW_OK && isfinite(x[1]) &&
+              isfinite(p[0]) && p[0] > 0,
+          "2-D table of denormal weights: finite pdf > 0 at its sample", "distribution2d");
+}
+
+/* fuzz_tabulated: a forged header (the right tag, counts whose table size overflows, so
+ * mcw_<kind>_size is 0, recorded bytes 0) passed the table check, and sampling read far
+ * past the memory (SEGV); recorded size 0 is now refused. */
+static void forged_header(void) {
+    double mem[12] = {0};
+    mcw_table_header *h = (mcw_table_header *)(void *)mem;
+    const float u[2] = {0.5f, 0.5f};
+    float out[2];
+    h->tag = MCW_TABLE_TAG(MCW_TABLE_KIND_2D, 32);
+    h->n = 0xfffffffau;
+    h->m = 0xfffffffau;
+    h->bytes = 0;
+    check(mcw_distribution2d_size_f32_n(0xfffffffau, 0xfffffffau) == 0 &&
+              mcw_distribution2d_sample_f32_n(mem, sizeof mem, 1, u, out) == MCW_ERR_TABLE,
+          "forged 2-D header with overflowing size refused", "distribution2d");
+}
+
+int main(void) {
+    forged_header();
+    cap_limits();
+    denormal_weights();
+    printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
+    return failed != 0;
+}
