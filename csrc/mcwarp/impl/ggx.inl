@@ -196,7 +196,8 @@ static inline MCW_T MCW_FN(mcw_ggx_lambda)(MCW_VEC3 w, MCW_VEC2 alpha) {
  *  symmetric in w.z.  alpha in [1e-4, 1e4]. */
 static inline MCW_T MCW_FN(mcw_ggx_g1)(MCW_VEC3 w, MCW_VEC2 alpha) {
     MCW_T n = MCW_SQRT(w.x * w.x + w.y * w.y + w.z * w.z);
-    MCW_VEC3 v = MCW_FN(mcw_make_vec3)(w.x / n, w.y / n, w.z / n);
+    MCW_VEC3 v = MCW_FN(mcw_make_vec3)(MCW_FN(mcw__div_ieee)(w.x, n), MCW_FN(mcw__div_ieee)(w.y, n),
+                                       MCW_FN(mcw__div_ieee)(w.z, n)); /* n = 0 for w = 0 */
     MCW_T z = MCW_FABS(v.z);
     return 2 * z / (z + MCW_SQRT(z * z + MCW_FN(mcw__ggx_proj)(v, alpha)));
 }
