@@ -46,13 +46,14 @@
 
 /* ------------------------------------------------------------------ invariant checks */
 
-/* x if ok, else NaN, by arithmetic: x * 1 / 1 is x (also -0 and inf), x * 0 / 0 is NaN.
- * No select: where ok and x are loop-invariant (a parameter check in a batch loop), GCC 12
- * hoists this and everything computed from it, whereas a select `ok ? x : NaN` of a
- * computed x stays in the loop and keeps the loop scalar. */
+/* x if ok, else NaN, by arithmetic: x times a factor 1 or NaN chosen from ok alone.
+ * Not a select of x: where ok and x are loop-invariant (a parameter check in a batch loop),
+ * GCC 12 hoists the factor and everything computed from it, whereas a select `ok ? x : NaN`
+ * of a computed x stays in the loop and keeps the loop scalar. */
 static inline MCW_T MCW_FN(mcw__nan_unless)(int ok, MCW_T x) {
-    MCW_T k = (MCW_T)ok;
-    return x * k / k;
+    /* x * 1 is x (-0, inf and NaN payloads kept); a factor of invariants, like hg.inl's,
+     * and no 0 / 0 (which `make sanitize`'s float-divide-by-zero check aborts on) */
+    return x * (ok ? MCW_R(1.0) : MCW_NAN);
 }
 
 /* ------------------------------------------------------------------ exact products */
