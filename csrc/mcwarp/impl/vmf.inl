@@ -145,11 +145,7 @@ static inline MCW_T MCW_FN(mcw__vmf_u)(MCW_T t, MCW_T kappa) {
      * above, NaN at k = eps and for a NaN k; a test of k itself would be an invariant
      * condition, which GCC 12 does not vectorise */
     MCW_T lim = (MCW_EPS - k) * (MCW_T)HUGE_VAL;
-    /* the divisor is 0 only at k = 0, where the t / 2 side is taken: 1 there, so the
-     * discarded side divides no 0 by 0 (an invariant select: hoisted) */
-    MCW_T d = MCW__VMF_EXPM1K(-2 * k);
-    d = d != 0 ? d : MCW_R(1.0);
-    MCW_T u = t <= lim ? MCW_R(0.5) * t : MCW_EXPM1(-k * t) / d;
+    MCW_T u = t <= lim ? MCW_R(0.5) * t : MCW_EXPM1(-k * t) / MCW__VMF_EXPM1K(-2 * k);
     return MCW_FN(mcw__clamp_open)(u);
 }
 
