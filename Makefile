@@ -408,6 +408,9 @@ valgrind: $(BUILD)/test_core $(NONWARP_TESTS:%=$(BUILD)/test_%)
 FUZZ_CC ?= clang
 FUZZ_HARNESSES := $(basename $(notdir $(wildcard tests/fuzz/fuzz_*.c)))
 FUZZ_SECONDS ?= 60
+# how long each harness runs: FUZZ_SECONDS of new mutations (make fuzz), or -runs=0 (make
+# fuzz-ci): every input of the checked-in corpus once, deterministic
+FUZZ_LIMIT ?= -max_total_time=$(FUZZ_SECONDS)
 FUZZ_ARGS ?=
 FUZZ_BUILD := $(BUILD)/fuzz
 FUZZ_SAN := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
@@ -426,8 +429,8 @@ fuzz-build: $(FUZZ_HARNESSES:%=$(FUZZ_BUILD)/%)
 fuzz: fuzz-build
 	@for h in $(FUZZ_HARNESSES); do \
 	  mkdir -p $(FUZZ_BUILD)/new/$$h tests/fuzz/corpus/$$h; \
-	  echo "fuzz: $$h for $(FUZZ_SECONDS) s"; \
-	  ./$(FUZZ_BUILD)/$$h -max_total_time=$(FUZZ_SECONDS) -print_final_stats=1 \
+	  echo "fuzz: $$h ($(FUZZ_LIMIT))"; \
+	  ./$(FUZZ_BUILD)/$$h $(FUZZ_LIMIT) -print_final_stats=1 \
 	    -artifact_prefix=$(FUZZ_BUILD)/ $(FUZZ_ARGS) \
 	    $(FUZZ_BUILD)/new/$$h tests/fuzz/corpus/$$h > $(FUZZ_BUILD)/$$h.log 2>&1; rc=$$?; \
 	  grep -E 'INITED|DONE|stat::(number_of_executed_units|average_exec_per_sec|new_units_added)' \
@@ -435,9 +438,11 @@ fuzz: fuzz-build
 	  test $$rc = 0 || { tail -40 $(FUZZ_BUILD)/$$h.log; \
 	    echo "fuzz: $$h FAILED (log: $(FUZZ_BUILD)/$$h.log; reproducer: $(FUZZ_BUILD)/crash-*)"; exit 1; }; \
 	done
-# The short pass of .ci/run: 15 s per harness (about 1 minute in all once built).
+# The short pass of .ci/run: the checked-in corpus replayed, each input once (a timed run
+# mutates at random and can find a new open case on any day: that is `make fuzz`'s job,
+# not a gate that must be deterministic).
 fuzz-ci:
-	$(MAKE) --no-print-directory fuzz FUZZ_SECONDS=15
+	$(MAKE) --no-print-directory fuzz FUZZ_LIMIT=-runs=0
 fuzz-merge: fuzz-build
 	@for h in $(FUZZ_HARNESSES); do \
 	  mkdir -p $(FUZZ_BUILD)/merged/$$h && rm -f $(FUZZ_BUILD)/merged/$$h/*; \
