@@ -67,45 +67,26 @@ static results res32, res64;
 /* Test parameter values (TEST_<name>) and out-of-range ones (BAD_<name>), as initialisers
  * of `double [size]`: every parameter of MCW_PARAMS has both.  They are instantiated
  * only inside the test of a warp that takes the parameter. */
-#define TEST_exponent {20.0}
+#include "test_params.h"
 #define BAD_exponent {-1.0}
-#define TEST_axis {0.36, 0.48, 0.8}
 #define BAD_axis {0.0, 0.0, 0.0}
-#define TEST_half_angle {0.3}
 #define BAD_half_angle {0.0}
-#define TEST_one_minus_cos {0.05}
 #define BAD_one_minus_cos {2.5}
-#define TEST_ends {0.25, 1.5}
 #define BAD_ends {-1.0, 1.0}
-#define TEST_corners {0.5, 2.0, 1.0, 0.25}
 #define BAD_corners {0.0, 0.0, 0.0, 0.0}
-#define TEST_rate {2.0}
 #define BAD_rate {0.0}
-#define TEST_x_max {3.0}
 #define BAD_x_max {-1.0}
-#define TEST_vertices {0.2, -0.1, 1.0, 1.5, 0.3, 0.7, -0.4, 1.1, 0.9}
 #define BAD_vertices {0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 2.0, 2.0, 2.0}
-#define TEST_triangle {0.2, -0.1, 1.0, 1.5, 0.3, 0.7, -0.4, 1.1, 0.9}
 #define BAD_triangle {1.0, 0.0, 0.0, 2.0, 0.0, 0.0, 3.0, 0.0, 0.0}
-#define TEST_rectangle {-0.5, -0.3, 1.2, 1.0, 0.0, 0.2, 0.0, 0.8, 0.0}
 #define BAD_rectangle {-0.5, -0.3, 1.2, 0.0, 0.0, 0.0, 0.0, 0.8, 0.0}
-#define TEST_kappa {15.0}
 #define BAD_kappa {-1.0}
-#define TEST_g {0.6}
 #define BAD_g {1.0}
-#define TEST_alpha {0.3, 0.05}
 #define BAD_alpha {0.3, 0.0}
-#define TEST_wi {0.6, 0.0, 0.8}
 #define BAD_wi {0.0, 0.0, 0.0}
 
 #define MCW__CATT(a, b) MCW__CAT_(a, b)
 
-/* A parameter as the batch API takes it: a value (size 1) or a pointer. */
-#define PVAL_1(buf) (buf)[0]
-#define PVAL_2(buf) (buf)
-#define PVAL_3(buf) (buf)
-#define PVAL_4(buf) (buf)
-#define PVAL_9(buf) (buf)
+/* PVAL_size (a parameter as the batch API takes it) is in test_params.h. */
 
 /* Per-parameter locals of a warp test: the test and bad values in this precision, and
  * the scalar-API value the validator makes of the test value. */
@@ -201,7 +182,6 @@ static results res32, res64;
             }                                                                                \
         }                                                                                    \
     }
-
 
 /* Argument lists with the parameter of id `which` out of range. */
 #define PARAM_ID(name, size) MCW__PID_##name,

@@ -38,28 +38,9 @@
 
 /* Test parameter values, by registry parameter name (a new parameter without one here
  * fails to compile). */
-#define TEST_exponent {20.0}
-#define TEST_axis {0.36, 0.48, 0.8}
-#define TEST_half_angle {0.3}
-#define TEST_one_minus_cos {0.05}
-#define TEST_ends {0.25, 1.5}
-#define TEST_corners {0.5, 2.0, 1.0, 0.25}
-#define TEST_rate {2.0}
-#define TEST_x_max {3.0}
-#define TEST_vertices {0.2, -0.1, 1.0, 1.5, 0.3, 0.7, -0.4, 1.1, 0.9}
-#define TEST_triangle {0.2, -0.1, 1.0, 1.5, 0.3, 0.7, -0.4, 1.1, 0.9}
-#define TEST_rectangle {-0.5, -0.3, 1.2, 1.0, 0.0, 0.2, 0.0, 0.8, 0.0}
-#define TEST_kappa {15.0}
-#define TEST_g {0.6}
-#define TEST_alpha {0.3, 0.05}
-#define TEST_wi {0.6, 0.0, 0.8}
+#include "test_params.h"
 
 #define CATT(a, b) MCW__CAT_(a, b)
-#define PVAL_1(buf) (buf)[0]
-#define PVAL_2(buf) (buf)
-#define PVAL_3(buf) (buf)
-#define PVAL_4(buf) (buf)
-#define PVAL_9(buf) (buf)
 #define PLOC(name, size)                                                                     \
     static const double name##_td[size] = TEST_##name;                                       \
     MCW_T name##_tb[size];                                                                   \
