@@ -145,7 +145,14 @@ static inline MCW_T MCW_FN(mcw__vmf_u)(MCW_T t, MCW_T kappa) {
      * above, NaN at k = eps and for a NaN k; a test of k itself would be an invariant
      * condition, which GCC 12 does not vectorise */
     MCW_T lim = (MCW_EPS - k) * (MCW_T)HUGE_VAL;
-    MCW_T u = t <= lim ? MCW_R(0.5) * t : MCW_EXPM1(-k * t) / MCW__VMF_EXPM1K(-2 * k);
+    /* The divisor minus the smallest normal number: at k = 0 it is -0, and the side the
+     * select discards would be 0 / 0, harmless in IEEE arithmetic but fatal under `make
+     * sanitize` (float-divide-by-zero).  For k >= eps, |expm1(-2 k)| > eps, whose ulp is
+     * far above the smallest normal, so the difference rounds back to it: the same bits.
+     * Arithmetic, not a select: each form with a test of the invariant divisor (or of k)
+     * stopped GCC 12 vectorising both vMF inverses. */
+    MCW_T den = MCW__VMF_EXPM1K(-2 * k) - MCW_MIN_NORMAL;
+    MCW_T u = t <= lim ? MCW_R(0.5) * t : MCW_EXPM1(-k * t) / den;
     return MCW_FN(mcw__clamp_open)(u);
 }
 
