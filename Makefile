@@ -39,10 +39,18 @@ $(VENV)/.built: $(VENV)/.deps $(HEADERS) $(SOURCES) python/mcwarp/_build.py setu
 	$(PY) -m pip install -q --no-build-isolation --no-deps -e .
 	touch $@
 
-test: test-c test-py
+# The C tests, then pytest: one after the other (with `make -j2 test` each is parallel
+# inside).  pytest runs on PYTEST_JOBS processes (pytest-xdist; default: one per core,
+# PYTEST_JOBS=0 for a single process); --dist loadfile keeps each test file in one process,
+# so the files that run `make` into a shared build directory (test_modules, test_render)
+# never race.  Every test seeds itself, so results do not depend on the distribution.
+PYTEST_JOBS ?= auto
+test:
+	@$(MAKE) --no-print-directory test-c
+	@$(MAKE) --no-print-directory test-py
 
 test-py: $(VENV)/.built
-	$(PY) -m pytest -q --durations=15 tests
+	$(PY) -m pytest -q -n $(PYTEST_JOBS) --dist loadfile --durations=15 tests
 
 test-c: $(BUILD)/test_core test-headers test-select $(NONWARP_TESTS:%=$(BUILD)/test_%) $(BUILD)/test_threads $(BUILD)/test_edges
 	./$(BUILD)/test_core
@@ -346,9 +354,12 @@ SAN_RECOVER ?= -fno-sanitize-recover=all
 SAN_FLAGS := -fsanitize=address,undefined -fsanitize=float-divide-by-zero,float-cast-overflow \
 	$(SAN_RECOVER) -fno-omit-frame-pointer -g
 SAN_CFLAGS := -O1 -ffp-contract=off -fno-math-errno -fno-trapping-math -fPIC $(SAN_FLAGS)
-C_TESTS := core $(NONWARP_TESTS)
-# The C tests that run every ISA level themselves (mcw_isa_set or target attributes).
+C_TESTS := core $(NONWARP_TESTS) threads edges
+# The C tests that run every ISA level themselves (mcw_isa_set or target attributes), and
+# those run once at the CPU's level (threads: it switches levels itself; edges: statuses
+# and memory, the same code at every level).
 C_TESTS_ALL_LEVELS := vmath erfc pointsets
+C_TESTS_ONCE := threads edges
 SAN_PYTESTS ?= tests/test_registry.py tests/test_api.py tests/test_signatures.py tests/test_pylayer.py
 SAN_ENV := MCWARP_TEST_QUICK=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 ASAN_OPTIONS=detect_leaks=1
 # $(call RUN_LOGGED,title,command): runs command into $(SAN_BUILD)/run.log, prints the title
@@ -371,10 +382,10 @@ sanitize-c: $(VENV)/.built sanitize-build
 	@$(MAKE) --no-print-directory lib MODULES=cosine BUILD=$(SAN_BUILD)/select CFLAGS_FP="$(SAN_CFLAGS)" >/dev/null
 	$(CC) $(CWARN) $(SAN_CFLAGS) -Icsrc tests/c/test_select.c $(SAN_BUILD)/select/libmcwarp.a -lm -o $(SAN_BUILD)/test_select
 	@$(call RUN_LOGGED,sanitize: test_select cosine,$(SAN_ENV) ./$(SAN_BUILD)/test_select cosine)
-	@for isa in $(ISA_LEVELS); do for t in $(filter-out $(C_TESTS_ALL_LEVELS),$(C_TESTS)); do \
+	@for isa in $(ISA_LEVELS); do for t in $(filter-out $(C_TESTS_ALL_LEVELS) $(C_TESTS_ONCE),$(C_TESTS)); do \
 	  $(call RUN_LOGGED,sanitize: test_$$t MCWARP_ISA=$$isa,$(SAN_ENV) MCWARP_ISA=$$isa ./$(SAN_BUILD)/test_$$t); done; done
-	@for t in $(C_TESTS_ALL_LEVELS); do \
-	  $(call RUN_LOGGED,sanitize: test_$$t (every level),$(SAN_ENV) ./$(SAN_BUILD)/test_$$t); done
+	@for t in $(C_TESTS_ALL_LEVELS) $(C_TESTS_ONCE); do \
+	  $(call RUN_LOGGED,sanitize: test_$$t (once),$(SAN_ENV) ./$(SAN_BUILD)/test_$$t); done
 
 SAN_PY := $(SAN_BUILD)/py
 SAN_LIBASAN = $$($(CC) -print-file-name=libasan.so)
@@ -392,10 +403,21 @@ sanitize-py: $(VENV)/.built sanitize-build
 # memcheck, every error fatal, in the reduced mode; valgrind's CPU hides AVX-512, so the
 # dispatch picks a lower level there (test_core prints the level that ran).
 VALGRIND := valgrind -q --error-exitcode=1 --errors-for-leak-kinds=definite --leak-check=full
-valgrind: $(BUILD)/test_core $(NONWARP_TESTS:%=$(BUILD)/test_%)
-	@for t in $(C_TESTS); do \
-	  $(call RUN_LOGGED,valgrind: test_$$t,MCWARP_TEST_QUICK=1 $(VALGRIND) ./$(BUILD)/test_$$t); done
-	@$(call RUN_LOGGED,valgrind: test_core MCWARP_ISA=portable,MCWARP_ISA=portable $(VALGRIND) ./$(BUILD)/test_core)
+# One target per run, so that `make -j2 valgrind` runs two at a time (each program is
+# single-threaded; each run has its own log in build/valgrind/, printed when it fails).
+VALGRIND_RUNS := $(C_TESTS:%=valgrind-%) valgrind-core-portable
+.PHONY: valgrind $(VALGRIND_RUNS)
+valgrind: $(VALGRIND_RUNS)
+valgrind-core-portable: $(BUILD)/test_core
+	@mkdir -p $(BUILD)/valgrind; log=$(BUILD)/valgrind/core-portable.log; \
+	  MCWARP_ISA=portable $(VALGRIND) ./$(BUILD)/test_core >$$log 2>&1 || \
+	  { cat $$log; echo "FAILED: valgrind: test_core MCWARP_ISA=portable"; exit 1; }; \
+	  echo "valgrind: test_core MCWARP_ISA=portable: `tail -1 $$log`"
+$(C_TESTS:%=valgrind-%): valgrind-%: $(BUILD)/test_%
+	@mkdir -p $(BUILD)/valgrind; log=$(BUILD)/valgrind/$*.log; \
+	  MCWARP_TEST_QUICK=1 MCWARP_TEST_SKIP_HUGE=1 $(VALGRIND) ./$(BUILD)/test_$* >$$log 2>&1 || \
+	  { cat $$log; echo "FAILED: valgrind: test_$*"; exit 1; }; \
+	  echo "valgrind: test_$*: `tail -1 $$log`"
 
 # ---- `make fuzz` (FUZZ_SECONDS=60 per harness) and `make fuzz-ci` ---------------------
 # libFuzzer harnesses of tests/fuzz/ (Clang): the library compiled with the pinned flags plus

@@ -360,7 +360,12 @@ int main(void) {
               "unit tolerance");
         check(mcw_unit_tolerance() == 0x1p-10, "mcw_unit_tolerance() == 2^-10", "unit tolerance");
     }
-    more_than_2_31_points();
+    /* MCWARP_TEST_SKIP_HUGE=1 (make valgrind, where 2^31 points would take minutes) skips
+     * it, with a note; make test-c and make sanitize run it. */
+    if (getenv("MCWARP_TEST_SKIP_HUGE") && strcmp(getenv("MCWARP_TEST_SKIP_HUGE"), "0") != 0)
+        printf("test_edges: the call over 2^31 points skipped (MCWARP_TEST_SKIP_HUGE)\n");
+    else
+        more_than_2_31_points();
     printf("test_edges: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }
