@@ -111,10 +111,102 @@ static void forged_header(void) {
           "forged 2-D header with overflowing size refused", "distribution2d");
 }
 
+/* fuzz_tabulated: a float32 piecewise-linear table whose first segment has a tiny but
+ * positive probability stored its end densities 2 p n / (b - a) rounded to 0, so a sample
+ * drawn from that segment (u = 0) had pdf 0 (stepped 64 ulps, then the segment's centre).
+ * Reproducers: (1.4e-44, 0, 0.996) on [0, 100] (sample x = 25) and (1.4e-44, 0, 4.8e-7) on
+ * [-0, 1e30] (x = 2.5e29: here the weight ratio 2.9e-38 is normal, 1 / width is tiny).
+ * Ends that underflow are now kept positive and the pdf reports the smallest normal. */
+static void linear_end_underflow(void) {
+    static const float w1[3] = {1.4012984643248171e-44f, 0.0f, 0.99609375f};
+    static const float w2[3] = {1.4012984643248171e-44f, 0.0f, 4.76837158203125e-07f};
+    static const float lo[2] = {0.0f, -0.0f}, hi[2] = {100.0f, 1.00000002e+30f};
+    const float *ws[2] = {w1, w2};
+    static const float u[3] = {0.0f, 1.0e-45f, 0.5f};
+    double mem[32];
+    float x[3], p[3], v[3];
+    int k, i, good;
+    for (k = 0; k < 2; ++k) {
+        good = mcw_distribution1d_linear_build_f32_n(mem, sizeof mem, ws[k], 3, lo[k], hi[k]) ==
+                   MCW_OK &&
+               mcw_distribution1d_linear_sample_f32_n(mem, sizeof mem, 3, u, x) == MCW_OK &&
+               mcw_distribution1d_linear_pdf_f32_n(mem, sizeof mem, 3, x, p) == MCW_OK &&
+               mcw_distribution1d_linear_invert_f32_n(mem, sizeof mem, 3, x, v) == MCW_OK;
+        for (i = 0; i < 3; ++i)
+            good &= x[i] >= lo[k] && x[i] <= hi[k] && isfinite(p[i]) && p[i] > 0 && v[i] >= 0 &&
+                    v[i] < 1;
+        check(good, k == 0 ? "linear (1.4e-44, 0, 0.996) on [0, 100]: samples with pdf > 0"
+                           : "linear (1.4e-44, 0, 4.8e-7) on [0, 1e30]: samples with pdf > 0",
+              "distribution1d_linear");
+    }
+}
+
+/* fuzz_tabulated: a float32 alias table whose positive weight has a pmf below the smallest
+ * subnormal stored pmf 0 while q > 0, so the entry was drawn (u = 0) with pmf 0.  A
+ * positive weight's pmf is now at least the smallest normal number. */
+static void alias_pmf_underflow(void) {
+    static const float w[4] = {1.4012984643248171e-45f, 1.0f, 1.0f, 1.0f};
+    static const float u[2] = {0.0f, 0.0f};
+    double mem[32];
+    int64_t idx[2];
+    float pm[2];
+    check(mcw_alias_table_build_f32_n(mem, sizeof mem, w, 4) == MCW_OK &&
+              mcw_alias_table_sample_f32_n(mem, sizeof mem, 1, u, idx) == MCW_OK &&
+              mcw_alias_table_sample2_f32_n(mem, sizeof mem, 1, u, idx + 1) == MCW_OK &&
+              idx[0] == 0 && idx[1] == 0 &&
+              mcw_alias_table_pmf_f32_n(mem, sizeof mem, 2, idx, pm) == MCW_OK &&
+              pm[0] == FLT_MIN && pm[1] == FLT_MIN,
+          "alias weight 1.4e-45 of 3: drawn at u = 0 with pmf FLT_MIN, not 0", "alias");
+}
+
+/* fuzz_tabulated: bins narrower than a few float spacings at the interval's ends (31 bins
+ * on [1 - 3 2^-24, 1 + 3 2^-23] in float32: 7 floats for 31 bins) gave samples whose pdf
+ * lookup found another (zero) bin.  Such intervals are refused (MCW_ERR_RANGE: each bin
+ * must be at least 4 spacings at max(|a|, |b|) wide); at exactly 4 spacings every bin,
+ * alone positive, gives samples with pdf > 0, in both kinds and precisions. */
+static void narrow_bins(void) {
+    float w32[32];
+    double w64[32], mem[128];
+    const float a32 = 0.99999982f, b32 = 1.00000036f, c32 = 1.0f + 124.0f * FLT_EPSILON;
+    const double c64 = 1.0 + 124.0 * DBL_EPSILON;
+    static const float u32[3] = {0.0f, 0.5f, 0.99999994f};
+    static const double u64[3] = {0.0, 0.5, 0.99999999999999989};
+    float x32[3], p32[3], v32[3];
+    double x64[3], p64[3], v64[3];
+    int i, j, good = 1;
+    size_t size = sizeof mem;
+    for (i = 0; i < 32; ++i) w32[i] = 1.0f, w64[i] = 1.0;
+    check(mcw_distribution1d_build_f32_n(mem, size, w32, 31, a32, b32) == MCW_ERR_RANGE &&
+              mcw_distribution1d_linear_build_f32_n(mem, size, w32, 32, a32, b32) == MCW_ERR_RANGE &&
+              mcw_distribution1d_build_f64_n(mem, size, w64, 31, 1.0 - 3 * DBL_EPSILON / 2,
+                                             1.0 + 3 * DBL_EPSILON) == MCW_ERR_RANGE,
+          "31 bins over 7 floats refused (MCW_ERR_RANGE)", "distribution1d");
+    check(mcw_distribution1d_build_f32_n(mem, size, w32, 31, 1.0f, nextafterf(c32, 0.0f)) ==
+              MCW_ERR_RANGE,
+          "31 bins of just under 4 float spacings refused", "distribution1d");
+    for (j = 0; j < 31; ++j) { /* bin j alone positive, on [1, 1 + 124 eps]: 4 spacings a bin */
+        for (i = 0; i < 32; ++i) w32[i] = (float)(i == j), w64[i] = (double)(i == j);
+        good &= mcw_distribution1d_build_f32_n(mem, size, w32, 31, 1.0f, c32) == MCW_OK &&
+                mcw_distribution1d_sample_f32_n(mem, size, 3, u32, x32) == MCW_OK &&
+                mcw_distribution1d_pdf_f32_n(mem, size, 3, x32, p32) == MCW_OK &&
+                mcw_distribution1d_invert_f32_n(mem, size, 3, x32, v32) == MCW_OK;
+        for (i = 0; i < 3; ++i) good &= p32[i] > 0 && isfinite(p32[i]) && v32[i] >= 0 && v32[i] < 1;
+        good &= mcw_distribution1d_linear_build_f64_n(mem, size, w64, 32, 1.0, c64) == MCW_OK &&
+                mcw_distribution1d_linear_sample_f64_n(mem, size, 3, u64, x64) == MCW_OK &&
+                mcw_distribution1d_linear_pdf_f64_n(mem, size, 3, x64, p64) == MCW_OK &&
+                mcw_distribution1d_linear_invert_f64_n(mem, size, 3, x64, v64) == MCW_OK;
+        for (i = 0; i < 3; ++i) good &= p64[i] > 0 && isfinite(p64[i]) && v64[i] >= 0 && v64[i] < 1;
+    }
+    check(good, "bins of 4 spacings, each alone positive: samples with pdf > 0", "distribution1d");
+}
+
 int main(void) {
     forged_header();
     cap_limits();
     denormal_weights();
+    linear_end_underflow();
+    alias_pmf_underflow();
+    narrow_bins();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

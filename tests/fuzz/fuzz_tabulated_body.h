@@ -86,20 +86,10 @@ static void MCW_FN(fzt_run)(fz_in *in) {
         FZ_FAIL("table kind %u build_f%d (n=%zu): OK with %s", kind, MCW_PREC, n,
                 bad_w ? "a bad weight" : all_zero ? "all weights zero" : "bad memory");
     if (s == MCW_OK) {
-        MCW_T lo = a < b ? a : b, hi = a < b ? b : a, wmax = 0;
-        /* tolerated unless MCWARP_FUZZ_STRICT is set (open findings, docs/robustness.md,
-         * "Fuzzing"): a pdf or pmf of 0 at a sample drawn from a bin whose weight is a
-         * denormal fraction of the largest (its density underflows) */
-        int tiny = 0;
-        for (i = 0; i < nw; ++i) wmax = w[i] > wmax ? w[i] : wmax;
-        for (i = 0; i < nw; ++i)
-            tiny |= w[i] > 0 && (double)w[i] / (double)wmax < (double)MCW_MIN_NORMAL;
-        /* ... and bins narrower than a few ulps of the interval's ends (several bins
-         * share one representable x, so no step reaches the sampled bin) */
-        if (kind < 2 && n > 0)
-            tiny |= (double)hi - (double)lo <
-                    (double)n * 4.0 * (double)MCW_EPS * (MCW_FABS(lo) > MCW_FABS(hi) ? (double)MCW_FABS(lo) : (double)MCW_FABS(hi));
-        tiny &= getenv("MCWARP_FUZZ_STRICT") == NULL;
+        /* the contract of every table a builder accepts (mcwarp/tabulated.h): samples of
+         * u in [0, 1] in the support with a finite pdf (pmf) > 0 and an inverse in [0, 1);
+         * no tolerance */
+        MCW_T lo = a < b ? a : b, hi = a < b ? b : a;
         np = fz_u8(in) % 33u;
         u = (MCW_T *)fz_alloc(2 * np, sizeof(MCW_T));
         x = (MCW_T *)fz_alloc(2 * np, sizeof(MCW_T));
@@ -125,7 +115,7 @@ static void MCW_FN(fzt_run)(fz_in *in) {
                 if (!(x[i] >= lo && x[i] <= hi))
                     FZ_FAIL("table kind %u sample_f%d: %g outside [%g, %g] (u = %g)", kind,
                             MCW_PREC, (double)x[i], (double)lo, (double)hi, (double)u[i]);
-                if (!(y[i] > 0 && isfinite(y[i])) && !(tiny && y[i] == 0))
+                if (!(y[i] > 0 && isfinite(y[i])))
                     FZ_FAIL("table kind %u pdf_f%d of a sample: %g, not finite and > 0 (x = %g)",
                             kind, MCW_PREC, (double)y[i], (double)x[i]);
                 if (!(v[i] >= 0 && v[i] < 1))
@@ -147,7 +137,7 @@ static void MCW_FN(fzt_run)(fz_in *in) {
                 FZT_POINT_STATUS("sample_discrete", s);
                 for (i = 0; i < np; ++i)
                     if (u[i] >= 0 && u[i] <= 1 &&
-                        !(idx[i] >= 0 && (size_t)idx[i] < n && (y[i] > 0 || (tiny && y[i] == 0)) && y[i] <= 1 &&
+                        !(idx[i] >= 0 && (size_t)idx[i] < n && y[i] > 0 && y[i] <= 1 &&
                           v[i] >= 0 && v[i] < 1))
                         FZ_FAIL("sample_discrete_f%d: index %lld, prob %g, u' %g (u = %g)",
                                 MCW_PREC, (long long)idx[i], (double)y[i], (double)v[i], (double)u[i]);
@@ -174,7 +164,7 @@ static void MCW_FN(fzt_run)(fz_in *in) {
                 if (!(x[2 * i] >= 0 && x[2 * i] <= 1 && x[2 * i + 1] >= 0 && x[2 * i + 1] <= 1))
                     FZ_FAIL("distribution2d_sample_f%d: (%g, %g) outside [0, 1]^2", MCW_PREC,
                             (double)x[2 * i], (double)x[2 * i + 1]);
-                if (!(y[i] > 0 && isfinite(y[i])) && !(tiny && y[i] == 0))
+                if (!(y[i] > 0 && isfinite(y[i])))
                     FZ_FAIL("distribution2d_pdf_f%d of a sample: %g", MCW_PREC, (double)y[i]);
                 if (!(v[2 * i] >= 0 && v[2 * i] < 1 && v[2 * i + 1] >= 0 && v[2 * i + 1] < 1))
                     FZ_FAIL("distribution2d_invert_f%d of a sample: (%g, %g)", MCW_PREC,
@@ -196,7 +186,7 @@ static void MCW_FN(fzt_run)(fz_in *in) {
             FZT_POINT_STATUS("alias_table_pmf", s);
             for (i = 0; i < np; ++i)
                 if (u[2 * i] >= 0 && u[2 * i] <= 1 && u[2 * i + 1] >= 0 && u[2 * i + 1] <= 1 &&
-                    !(y[i] > 0 && y[i] <= 1) && !(tiny && y[i] == 0))
+                    !(y[i] > 0 && y[i] <= 1))
                     FZ_FAIL("alias_table_pmf_f%d of a sampled index %lld: %g", MCW_PREC,
                             (long long)idx[i], (double)y[i]);
         }

@@ -120,12 +120,21 @@ static inline MCW_T MCW_FN(mcw__tab_density)(MCW_T w, MCW_T scale) {
 }
 
 /* Checks an interval [a, b] of n bins: a < b, both finite, b - a finite in this
- * precision, its bins (b - a) / n not underflowing to 0 and 2 n / (b - a) finite. */
+ * precision, its bins (b - a) / n not underflowing to 0 and 2 n / (b - a) finite, and
+ * each bin at least 4 spacings of this precision's numbers at max(|a|, |b|) wide (the
+ * spacing just below that magnitude, the largest in [a, b]): then every bin holds
+ * representable points that mcw__tab_bin maps to it, so a sample's pdf lookup finds the
+ * sampled bin (found by fuzzing: 31 bins on [1 - 3 2^-24, 1 + 3 2^-23] in float32 put
+ * several bins on one float, and a sample's pdf lookup landed in a zero bin). */
 static inline int MCW_FN(mcw__tab_range)(MCW_T a, MCW_T b, size_t n) {
     double w = (double)b - (double)a;
+    MCW_T mag;
     if (!(a == a && b == b && w > 0.0)) return MCW_ERR_RANGE;
     if (!((MCW_T)w < (MCW_T)HUGE_VAL) || !((MCW_T)(w / (double)n) > 0) ||
         !((MCW_T)(2.0 * (double)n / w) < (MCW_T)HUGE_VAL))
+        return MCW_ERR_RANGE;
+    mag = MCW_FABS(a) > MCW_FABS(b) ? MCW_FABS(a) : MCW_FABS(b);
+    if (w < 4.0 * (double)n * ((double)mag - (double)MCW__TAB_NEXT(mag, MCW_R(0.0))))
         return MCW_ERR_RANGE;
     return MCW_OK;
 }
@@ -308,6 +317,12 @@ static inline int MCW_FN(mcw_distribution1d_linear_build)(void *mem, size_t size
         if (p > 0.0 && l + r > 0.0) {
             ends[2 * k] = (MCW_T)(2.0 * p * scale * (l / (l + r)));
             ends[2 * k + 1] = (MCW_T)(2.0 * p * scale * (r / (l + r)));
+            /* a positive end density that underflows to 0 in this precision (a tiny
+             * probability times a tiny 1 / width; found by fuzzing: pdf 0 at samples)
+             * is kept positive (the smallest subnormal; the pdf reports at least the
+             * smallest normal there): every other end is as computed */
+            if (l > 0.0 && !(ends[2 * k] > 0)) ends[2 * k] = MCW_MIN_NORMAL * MCW_EPS;
+            if (r > 0.0 && !(ends[2 * k + 1] > 0)) ends[2 * k + 1] = MCW_MIN_NORMAL * MCW_EPS;
         } else {
             ends[2 * k] = ends[2 * k + 1] = MCW_R(0.0);
         }
@@ -562,6 +577,10 @@ static inline int MCW_FN(mcw_alias_table_build)(void *mem, size_t size, const MC
 #define MCW__TAB_P(idx) ((double)weights[idx] * pre * inv * f)
     for (k = 0; k < n; ++k) {
         pmf[k] = (MCW_T)((double)weights[k] * pre * inv / total);
+        /* a positive weight's pmf is at least the smallest normal number (as the
+         * densities of the other kinds): a float32 pmf of 1e-46 rounded to 0, and the
+         * sweep could still draw the entry (found by fuzzing) */
+        if (weights[k] > 0 && !(pmf[k] >= MCW_MIN_NORMAL)) pmf[k] = MCW_MIN_NORMAL;
         q[k] = MCW_R(-1.0); /* unassigned */
         alias[k] = (uint32_t)k;
     }
