@@ -192,7 +192,7 @@ const char *mcw_status_string(int status) {
                "written, the bad ones are NaN or clamped";
     case MCW_ERR_WEIGHTS: return "table: a weight was negative, NaN or infinite";
     case MCW_ERR_ZERO_SUM: return "table: every weight was zero, so there is nothing to sample";
-    case MCW_ERR_RANGE: return "table: the interval [a, b] was empty, reversed or not finite";
+    case MCW_ERR_RANGE: return "table: the interval [a, b] was empty, reversed, not finite or too narrow for its bins";
     case MCW_ERR_TABLE:
         return "table: the memory is too small or misaligned, or holds no table of this kind "
                "and precision";

@@ -18,7 +18,8 @@ enum mcw_status {
                               non-unit direction) 0 */
     MCW_ERR_WEIGHTS = -4,  /* tables: a weight was negative, NaN or infinite */
     MCW_ERR_ZERO_SUM = -5, /* tables: every weight was zero (nothing to sample) */
-    MCW_ERR_RANGE = -6,    /* tables: the interval [a, b] was empty, reversed or not finite */
+    MCW_ERR_RANGE = -6,    /* tables: the interval [a, b] was empty, reversed, not finite or
+                              too narrow for its bins (each >= 4 float spacings wide) */
     MCW_ERR_TABLE = -7,    /* tables: the memory is too small, misaligned, or not a table
                               of this kind and precision (wrong tag or size) */
     MCW_ERR_UNSUPPORTED = -8, /* mcw_isa_set: the instruction-set level is not available */

@@ -29,6 +29,17 @@
  *    and, remapped to (u - cdf[i]) / (cdf[i+1] - cdf[i]), the position in it.  A produced
  *    point is stepped by ulps until the pdf's own bin lookup finds the sampled bin (so
  *    rounding never puts a sample in a neighbouring zero-weight bin), and its pdf is > 0.
+ *  - The contract of every table a builder accepts (all four kinds, both precisions; held
+ *    by the fuzz_tabulated harness, with no tolerance): a sample of u in [0, 1] lies in
+ *    the support, has a finite pdf (pmf) > 0 and an inverse in [0, 1).  Hence: a positive
+ *    weight whose density or pmf underflows in the table's precision (a weight 1e-44 of
+ *    the largest, or a tiny probability over a huge interval) reports at least the
+ *    smallest normal number (piecewise-linear end densities that round to 0 are stored as
+ *    the smallest subnormal; alias pmfs are floored); and the 1-D builders refuse
+ *    (MCW_ERR_RANGE) an interval whose bins (b - a) / n are narrower than 4 spacings of
+ *    the precision's numbers at max(|a|, |b|) (e.g. float32 [0, 1] allows up to 2^22
+ *    bins, [1e6, 1e6 + 1] 4 bins; float64 [0, 1] any count), where several bins would
+ *    share one representable point and a sample's pdf lookup could miss its bin.
  */
 #ifndef MCWARP_TABULATED_H
 #define MCWARP_TABULATED_H

@@ -69,7 +69,8 @@ def _weights_error(fname, status, w, name="weights", minimum=1):
                           "nothing to sample")
     if status == lib.MCW_ERR_RANGE:
         return ValueError(f"{fname}: interval must be (a, b) with finite a < b whose width "
-                          f"and bin width are representable in {dt}")
+                          f"and bin width are representable in {dt}, each bin at least 4 "
+                          f"spacings of {dt} at max(|a|, |b|) wide")
     return RuntimeError(f"{fname}: C builder returned status {status}")
 
 

@@ -168,7 +168,8 @@ static inline size_t MCW_FN(mcw_distribution1d_size)(size_t n) {
  *  n equal-width bins of the given weights (f(x) = w[i] on bin i).  mem: `size` bytes,
  *  8-byte aligned, at least mcw_distribution1d_size(n).  Returns MCW_OK; MCW_ERR_NULL
  *  (mem or weights NULL), MCW_ERR_SIZE (n == 0 or too large), MCW_ERR_TABLE (size too
- *  small, misaligned), MCW_ERR_RANGE ([a, b] empty or not finite), MCW_ERR_WEIGHTS (a
+ *  small, misaligned), MCW_ERR_RANGE ([a, b] empty or not finite, or its bins narrower
+ *  than 4 spacings of MCW_T at max(|a|, |b|): see mcwarp/tabulated.h), MCW_ERR_WEIGHTS (a
  *  weight negative, NaN or Inf), MCW_ERR_ZERO_SUM (all zero); on error mem is unchanged.
  *  The header's integral is sum(w) (b - a) / n.  The cdf is the float64 compensated
  *  prefix sum of w / max(w), over the total, rounded once (see mcwarp/tabulated.h). */
@@ -555,7 +556,8 @@ static inline size_t MCW_FN(mcw_alias_table_size)(size_t n) {
  *  p_i = n w_i / sum(w) and the running residual in float64 (sum compensated, weights over
  *  their maximum); entries the sweep leaves over by rounding get q = 1 (alias to
  *  themselves), except zero weights, which alias to a positive entry, so a zero weight is
- *  never drawn.  pmf[i] = w[i] / sum(w) rounded.  Statuses as mcw_distribution1d_build
+ *  never drawn.  pmf[i] = w[i] / sum(w) rounded, at least the smallest normal number for
+ *  w[i] > 0 (so a drawn index never has pmf 0).  Statuses as mcw_distribution1d_build
  *  (no range).  Integral: sum(w). */
 static inline int MCW_FN(mcw_alias_table_build)(void *mem, size_t size, const MCW_T *weights,
                                                size_t n) {
@@ -656,7 +658,8 @@ static inline size_t MCW_FN(mcw_alias_table_sample)(const void *table, MCW_T u) 
     return MCW_FN(mcw_alias_table_sample2)(table, u, x - (MCW_T)i);
 }
 
-/** Probability of index i, w[i] / sum(w) (rounded once); 0 for i >= n. */
+/** Probability of index i, w[i] / sum(w) (rounded once; at least the smallest normal
+ *  number for a positive weight); 0 for i >= n. */
 static inline MCW_T MCW_FN(mcw_alias_table_pmf)(const void *table, size_t i) {
     const mcw_table_header *h = (const mcw_table_header *)table;
     size_t n = (size_t)h->n;
