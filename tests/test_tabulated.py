@@ -332,6 +332,13 @@ def test_bad_arguments():
             mcwarp.Distribution1D([1.0, 2.0], interval=interval)
     with pytest.raises(ValueError, match="interval"):
         mcwarp.Distribution1D([1.0, 2.0], interval=(0.0, 1e-45), dtype=np.float32)
+    # bins narrower than 4 float spacings (a fuzz finding: 31 bins over 7 floats) are refused
+    for cls, k in [(mcwarp.Distribution1D, 31), (mcwarp.Distribution1DLinear, 32)]:
+        with pytest.raises(ValueError, match="at least 4 spacings of float32"):
+            cls(np.ones(k), interval=(0.99999982, 1.00000036), dtype=np.float32)
+    d = mcwarp.Distribution1D(np.eye(31)[30], interval=(1.0, 1.0 + 124 * 2.0**-23), dtype=np.float32)
+    p = d.pdf(d.sample(np.array([0.0, 0.5, 1.0], dtype=np.float32)))
+    assert np.all(np.isfinite(p)) and np.all(p > 0), p
     with pytest.raises(TypeError, match="interval"):
         mcwarp.Distribution1D([1.0], interval=3.0)
     with pytest.raises(ValueError, match="1-D"):
