@@ -43,8 +43,13 @@
     P(4, ends, 2, "2", "", "the density at 0 and at 1, any scale: finite, >= 0, not both 0") \
     P(5, corners, 4, "4", "",                                                          \
       "the density at (0,0), (1,0), (0,1), (1,1), any scale: finite, >= 0, not all 0") \
-    P(6, rate, 1, "", "", "finite and > 0")                                            \
-    P(7, x_max, 1, "", "inf", "truncation point, > 0 (inf: no truncation)")            \
+    P(6, rate, 1, "", "",                                                              \
+      "in [2^-102, 2^126] in float32, [2^-969, 2^1022] in float64 (so the density at " \
+      "every sample is a finite normal number); rate * x_max below eps^2 samples the " \
+      "uniform limit")                                                                 \
+    P(7, x_max, 1, "", "inf",                                                          \
+      "truncation point, >= the smallest normal number (2^-126 / 2^-1022; inf: no "    \
+      "truncation)")                                                                   \
     P(8, vertices, 9, "3x3", "",                                                       \
       "three finite points p0, p1, p2, not collinear (|e1 x e2| > 8 ulp of |e1| |e2|)") \
     P(9, triangle, 9, "3x3", "",                                                       \

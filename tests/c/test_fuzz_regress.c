@@ -111,10 +111,107 @@ static void forged_header(void) {
           "forged 2-D header with overflowing size refused", "distribution2d");
 }
 
+/* fuzz_warps: interval_to_exponential accepted a denormal x_max (pdf 1 / x_max = Inf), a
+ * denormal rate (untruncated samples Inf) and pairs whose product rate x_max underflows
+ * (1e-30 * 1e-30 in float32: 0 / 0 in the pdf and the inverse).  Now rate >= 2^-102 /
+ * 2^-969 and <= 2^126 / 2^1022, x_max >= the smallest normal, and rate x_max < eps^2
+ * samples the uniform limit.
+ * The sweep: every valid scale pair gives finite samples in [0, x_max] with a finite
+ * pdf > 0 and an inverse in [0, 1) within 1e-3 of u; the linear and bilinear profiles
+ * (whose parameters also multiply) likewise at every scale of their ends / corners. */
+#define EXP_SWEEP(T, SUF, DEN, TMAX, RMIN, NMIN, RMAX)                                          \
+    do {                                                                                  \
+        const T sc[10] = {DEN, NMIN, RMIN, (T)1e-30, (T)1e-10, 1, (T)1e10, RMAX, TMAX, \
+                          (T)INFINITY};                                                   \
+        const T u[6] = {0, (T)1e-30, (T)0.25, (T)0.5, (T)0.999, 1};                       \
+        int i, j, k, bad = 0, nok = 0;                                                    \
+        for (i = 0; i < 10; ++i)                                                          \
+            for (j = 0; j < 10; ++j) {                                                    \
+                T x[6], p[6], v[6];                                                       \
+                const T r = sc[i], xm = sc[j];                                            \
+                const int valid = r >= RMIN && r <= RMAX && xm >= NMIN;                   \
+                int s = mcw_interval_to_exponential_##SUF##_n(6, u, r, xm, x);            \
+                if (!valid) {                                                             \
+                    bad += s != (r >= RMIN && r <= RMAX ? MCW_ERR_PARAM - MCW__PID_x_max  \
+                                                        : MCW_ERR_PARAM - MCW__PID_rate); \
+                    continue;                                                             \
+                }                                                                         \
+                ++nok;                                                                    \
+                s |= mcw_interval_to_exponential_pdf_##SUF##_n(6, x, r, xm, p);           \
+                s |= mcw_exponential_to_interval_##SUF##_n(6, x, r, xm, v);               \
+                bad += s != MCW_OK;                                                       \
+                for (k = 0; k < 6; ++k)                                                   \
+                    bad += !(isfinite(x[k]) && x[k] >= 0 && x[k] <= xm && isfinite(p[k]) && \
+                             p[k] > 0 && v[k] >= 0 && v[k] < 1 &&                         \
+                             fabs((double)v[k] - (double)u[k]) < 1e-3) &&                   \
+                           printf("%g %g %g: %g %g %g\n", (double)r, (double)xm, (double)u[k], (double)x[k], (double)p[k], (double)v[k]); \
+            }                                                                             \
+        check(bad == 0 && nok == 54, "exponential at every scale pair: finite, pdf > 0, "  \
+              "inverse ~ u; the rest refused", "interval_to_exponential_" #SUF);          \
+    } while (0)
+
+#define LIN_SWEEP(T, SUF, DEN, TMAX)                                                      \
+    do {                                                                                  \
+        const T sc[7] = {0, DEN, (T)1e-30, 1, (T)1e30, TMAX, (T)0.5};                     \
+        const T u[8] = {0, (T)0.25, (T)0.5, 1, (T)1e-30, (T)0.75, (T)0.999, (T)0.3};     \
+        int i, j, k, l, bad = 0;                                                          \
+        for (i = 0; i < 7; ++i)                                                           \
+            for (j = 0; j < 7; ++j) {                                                     \
+                T ends[2], x[8], p[8], v[8], c[4], y[8], q[4], w[8];                      \
+                ends[0] = sc[i];                                                          \
+                ends[1] = sc[j];                                                          \
+                if (i == 0 && j == 0) continue;                                           \
+                bad += mcw_interval_to_linear_##SUF##_n(8, u, ends, x) != MCW_OK;         \
+                bad += mcw_interval_to_linear_pdf_##SUF##_n(8, x, ends, p) != MCW_OK;     \
+                bad += mcw_linear_to_interval_##SUF##_n(8, x, ends, v) != MCW_OK;         \
+                for (k = 0; k < 8; ++k)                                                   \
+                    bad += !(x[k] >= 0 && x[k] <= 1 && isfinite(p[k]) && p[k] > 0 &&     \
+                             v[k] >= 0 && v[k] < 1);                                      \
+                for (l = 0; l < 7; ++l) {                                                 \
+                    c[0] = sc[i];                                                         \
+                    c[1] = sc[j];                                                         \
+                    c[2] = sc[l];                                                         \
+                    c[3] = sc[(i + j + l) % 7];                                           \
+                    bad += mcw_square_to_bilinear_##SUF##_n(4, u, c, y) != MCW_OK;        \
+                    bad += mcw_square_to_bilinear_pdf_##SUF##_n(4, y, c, q) != MCW_OK;    \
+                    bad += mcw_bilinear_to_square_##SUF##_n(4, y, c, w) != MCW_OK;        \
+                    for (k = 0; k < 4; ++k)                                               \
+                        bad += !(y[2 * k] >= 0 && y[2 * k] <= 1 && y[2 * k + 1] >= 0 &&   \
+                                 y[2 * k + 1] <= 1 && isfinite(q[k]) && q[k] > 0 &&       \
+                                 w[2 * k] >= 0 && w[2 * k] < 1 && w[2 * k + 1] >= 0 &&    \
+                                 w[2 * k + 1] < 1);                                       \
+                }                                                                         \
+            }                                                                             \
+        check(bad == 0, "linear and bilinear at every scale of ends / corners: finite, "  \
+              "pdf > 0, inverse in [0, 1)", "interval_to_linear_" #SUF);                  \
+    } while (0)
+
+static void exponential_scales(void) {
+    /* the reproducers */
+    const float u32[2] = {0.25f, 0.75f};
+    float x32[2], p32[2];
+    check(mcw_interval_to_exponential_f32_n(2, u32, 1e-30f, 1e-30f, x32) == MCW_OK &&
+              mcw_interval_to_exponential_pdf_f32_n(2, x32, 1e-30f, 1e-30f, p32) == MCW_OK &&
+              isfinite(p32[0]) && fabsf(p32[0] * 1e-30f - 1) < 1e-6f &&
+              fabsf(x32[1] / 1e-30f - 0.75f) < 1e-6f,
+          "rate = x_max = 1e-30 (f32): the uniform limit, pdf 1 / x_max", "interval_to_exponential");
+    check(mcw_interval_to_exponential_f32_n(2, u32, 1.0f, 1.4e-45f, x32) ==
+              MCW_ERR_PARAM - MCW__PID_x_max,
+          "denormal x_max refused (f32)", "interval_to_exponential");
+    check(mcw_interval_to_exponential_f32_n(2, u32, 1.4e-45f, INFINITY, x32) ==
+              MCW_ERR_PARAM - MCW__PID_rate,
+          "denormal rate refused (f32)", "interval_to_exponential");
+    EXP_SWEEP(float, f32, 1.4e-45f, FLT_MAX, ldexpf(1.0f, -102), FLT_MIN, ldexpf(1.0f, 126));
+    EXP_SWEEP(double, f64, 4.9e-324, DBL_MAX, ldexp(1.0, -969), DBL_MIN, ldexp(1.0, 1022));
+    LIN_SWEEP(float, f32, 1.4e-45f, FLT_MAX);
+    LIN_SWEEP(double, f64, 4.9e-324, DBL_MAX);
+}
+
 int main(void) {
     forged_header();
     cap_limits();
     denormal_weights();
+    exponential_scales();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

@@ -25,7 +25,9 @@
  *           the functions divide by max(v0, v1) first, so 1e-30 or 1e30 work in float32);
  *   corners (v00, v10, v01, v11) = the density at (0,0), (1,0), (0,1), (1,1): finite,
  *           >= 0, not all 0 (any scale, as for ends);
- *   rate    finite and > 0;   x_max  in (0, inf] (inf: untruncated), not NaN.
+ *   rate    in [2^-102, 2^126] (float32), [2^-969, 2^1022] (float64);   x_max  >= the smallest
+ *           normal number, or inf (untruncated); rate x_max below EPS^2: uniform (see
+ *           MCW__EXP_A_MIN).
  */
 
 /* erfc: float32 has mcwarp's vectorisable one (impl/vmath.inl, 0.501 ulp), float64 libm's
@@ -305,24 +307,49 @@ static inline MCW_VEC2 MCW_FN(mcw_bilinear_to_square)(MCW_VEC2 p, MCW_VEC4 corne
 
 /* ------------------------------------------------------------------ exponential */
 
-/* Validate a rate for the batch kernels: finite and > 0. */
+/* The smallest valid rate, 2 MIN_NORMAL / EPS (2^-102 in float32, 2^-969 in float64):
+ * the density rate e^(-rate x) at every sample (x <= -log(EPS / 2) / rate, u being
+ * clamped to 1 - ulp) stays a normal number, and the untruncated tail, 36.7 / rate at
+ * most, stays finite. */
+#define MCW__EXP_RATE_MIN (2 * MCW_MIN_NORMAL / MCW_EPS)
+/* The largest valid rate, 1 / MIN_NORMAL (2^126 / 2^1022): the density's largest value,
+ * rate / (1 - e^(-rate x_max)), then stays below 2 max(rate, 1 / x_max), finite. */
+#define MCW__EXP_RATE_MAX (MCW_R(1.0) / MCW_MIN_NORMAL)
+/* The uniform limit: where rate x_max < EPS^2 (2^-46 / 2^-104) the truncated exponential
+ * is the uniform density on [0, x_max] to a relative EPS^2 / 2, far below an ulp, and the
+ * functions use the rate EPS^2 / x_max instead (the same density to within that), so that
+ * rate x_max never underflows: no 0 / 0, no density 1 / 0. */
+#define MCW__EXP_A_MIN (MCW_EPS * MCW_EPS)
+
+/* Validate a rate for the batch kernels: in [MCW__EXP_RATE_MIN, MCW__EXP_RATE_MAX]. */
 static inline int MCW_FN(mcw__param_rate)(MCW_T in, MCW_T *out) {
     *out = in;
-    return !(in > 0 && isfinite(in));
+    return !(in >= MCW__EXP_RATE_MIN && in <= MCW__EXP_RATE_MAX);
 }
 
-/* Validate a truncation point for the batch kernels: > 0, inf allowed (untruncated). */
+/* Validate a truncation point for the batch kernels: >= the smallest normal number (the
+ * density, ~1 / x_max at most for a short interval, stays finite), inf allowed
+ * (untruncated). */
 static inline int MCW_FN(mcw__param_x_max)(MCW_T in, MCW_T *out) {
     *out = in;
-    return !(in > 0);
+    return !(in >= MCW_MIN_NORMAL);
 }
 
 /* rate itself if (rate, x_max) are valid, else NaN (so every function gives NaN). */
 static inline int MCW_FN(mcw__exp_valid)(MCW_T rate, MCW_T x_max) {
-    return (rate > 0) & (rate < (MCW_T)HUGE_VAL) & (x_max > 0);
+    return (rate >= MCW__EXP_RATE_MIN) & (rate <= MCW__EXP_RATE_MAX) & (x_max >= MCW_MIN_NORMAL);
+}
+
+/* The rate the functions use: max(rate, EPS^2 / x_max) (the uniform limit above; rate
+ * itself whenever rate x_max >= EPS^2, and always when untruncated), a const call on the
+ * invariants (no select of a computed value in the batch loop).  x_max is read only when
+ * valid (no division by 0). */
+MCW__CONST_FN MCW_T MCW_FN(mcw__exp_rate_eff_call)(MCW_T rate, MCW_T x_max) {
+    MCW_T lo = MCW__EXP_A_MIN / (x_max >= MCW_MIN_NORMAL ? x_max : MCW_R(1.0));
+    return rate < lo ? lo : rate;
 }
 static inline MCW_T MCW_FN(mcw__exp_rate)(MCW_T rate, MCW_T x_max) {
-    return MCW_FN(mcw__exp_valid)(rate, x_max) ? rate : MCW_NAN;
+    return MCW_FN(mcw__nan_unless)(MCW_FN(mcw__exp_valid)(rate, x_max), MCW_FN(mcw__exp_rate_eff_call)(rate, x_max));
 }
 
 /* The same with a mask select (mcw__select), for the functions whose invariant work is a
@@ -330,7 +357,7 @@ static inline MCW_T MCW_FN(mcw__exp_rate)(MCW_T rate, MCW_T x_max) {
  * keep that call in the loop.  (The inverse keeps the plain one: inlining its expm1 of
  * r * x_max, GCC 12 would then keep that expm1's selects in the batch loop.) */
 static inline MCW_T MCW_FN(mcw__exp_rate_masked)(MCW_T rate, MCW_T x_max) {
-    return MCW_FN(mcw__select)(MCW_FN(mcw__exp_valid)(rate, x_max), rate, MCW_NAN);
+    return MCW_FN(mcw__select)(MCW_FN(mcw__exp_valid)(rate, x_max), MCW_FN(mcw__exp_rate_eff_call)(rate, x_max), MCW_NAN);
 }
 
 /* e^(-a) and e^(-a) - 1, the truncation terms of the exponential profile: separate
@@ -356,7 +383,9 @@ MCW__CONST_FN MCW_T MCW_FN(mcw__expm1_neg_call)(MCW_T a) {
  *  two non-negative terms (1 - u is exact there).  Untruncated this is -log1p(-u) / rate
  *  and -log(1 - u) / rate, never log(0): u is clamped to [0, 1 - ulp], so the tail ends at
  *  x = 16.6 / rate (float32) or 36.7 / rate (float64).  x is clamped to x_max.  Valid:
- *  rate finite and > 0, x_max in (0, inf]; otherwise NaN. */
+ *  rate in [2^-102, 2^126] / [2^-969, 2^1022], x_max >= the smallest normal or inf;
+ *  otherwise NaN.  Where rate x_max < EPS^2 the rate EPS^2 / x_max is used (uniform to
+ *  far below an ulp: x = u x_max to a few ulps). */
 static inline MCW_T MCW_FN(mcw_interval_to_exponential)(MCW_T u, MCW_T rate, MCW_T x_max) {
     MCW_T r = MCW_FN(mcw__exp_rate_masked)(rate, x_max);
     MCW_T v = MCW_FN(mcw__clamp_open)(u);
@@ -386,7 +415,7 @@ static inline MCW_T MCW_FN(mcw_interval_to_exponential_pdf)(MCW_T x, MCW_T rate,
 static inline MCW_T MCW_FN(mcw_exponential_to_interval)(MCW_T x, MCW_T rate, MCW_T x_max) {
     MCW_T r = MCW_FN(mcw__exp_rate)(rate, x_max);
     MCW_T c = x < 0 ? MCW_R(0.0) : (x > x_max ? x_max : x);
-    return MCW_FN(mcw__clamp_open)(MCW_EXPM1(-r * c) / MCW_EXPM1(-r * x_max));
+    return MCW_FN(mcw__clamp_open)(MCW_EXPM1(-r * c) / MCW_FN(mcw__expm1_neg_call)(r * x_max));
 }
 
 /* ------------------------------------------------------------------ normal */
