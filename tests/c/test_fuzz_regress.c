@@ -207,11 +207,86 @@ static void exponential_scales(void) {
     LIN_SWEEP(double, f64, 4.9e-324, DBL_MAX);
 }
 
+/* fuzz_warps: spherical triangles whose vertices lie at very different distances had NaN
+ * edge normals (|p2 x p0|^2 underflowed after the common scaling) or lost the triple
+ * product to its dropped error terms: NaN samples (float32 reproducer) and NaN inverses
+ * of unit directions inside (float64 reproducer), pdf 0 at samples from a 2^29 spread.
+ * Now vertices more than 2^12 / 2^26 apart in scale are scaled one by one, and the edge
+ * lengths are taken without underflow.  Checked: every sample of a 4 x 4 grid of u is a
+ * finite unit vector with a finite pdf > 0 and an inverse in [0, 1), and a triangle
+ * with one vertex 1e-30 times nearer has the pdf of the normalised one. */
+#define SPH_CHECK(T, SUF, TRI, TOL, WHAT)                                                 \
+    do {                                                                                  \
+        T u[32], w[48], p[16], v[32];                                                     \
+        int k, bad = 0, s;                                                                \
+        for (k = 0; k < 16; ++k) {                                                        \
+            u[2 * k] = (T)(k % 4) / 3 * (T)0.999;                                         \
+            u[2 * k + 1] = (T)(k / 4) / 3 * (T)0.999;                                     \
+        }                                                                                 \
+        u[0] = (T)0.186;                                                                  \
+        u[1] = (T)0.187;                                                                  \
+        s = mcw_square_to_spherical_triangle_##SUF##_n(16, u, TRI, w);                    \
+        s |= mcw_square_to_spherical_triangle_pdf_##SUF##_n(16, w, TRI, p);               \
+        s |= mcw_spherical_triangle_to_square_##SUF##_n(16, w, TRI, v);                   \
+        for (k = 0; k < 16; ++k) {                                                        \
+            double x0 = (double)w[3 * k], x1 = (double)w[3 * k + 1], x2 = (double)w[3 * k + 2]; \
+            double n = x0 * x0 + x1 * x1 + x2 * x2;                                       \
+            bad += !(isfinite(n) && fabs(n - 1) < TOL && isfinite(p[k]) && p[k] > 0 &&    \
+                     v[2 * k] >= 0 && v[2 * k] < 1 && v[2 * k + 1] >= 0 && v[2 * k + 1] < 1); \
+        }                                                                                 \
+        check(s == MCW_OK && bad == 0, WHAT, "square_to_spherical_triangle_" #SUF);       \
+    } while (0)
+
+static void spherical_triangle_spread(void) {
+    const float t32[9] = {-1.8e-6f, -1.8e-6f, -1.8e-6f, 1.0f, 1e7f, -0.0f, 1e-8f, -1.2e-7f, -1.8e-6f};
+    const double t64[9] = {0.458, 0.345, 1e4, 1.3e118, 0.345, 0.380, 1e4, 1e4, 1e4};
+    const double w64[3] = {0.70710678118654757, 0.0, 0.70710678118654757};
+    /* the float32 reproducer with the harness's u = (0.186, 0.187) first */
+    SPH_CHECK(float, f32, t32, 1e-5, "thin-looking triangle of spread vertices (f32 reproducer)");
+    SPH_CHECK(double, f64, t64, 1e-12, "triangle of spread vertices (f64 reproducer)");
+    {
+        double v64[2], p64[1];
+        check(mcw_spherical_triangle_to_square_f64_n(1, w64, t64, v64) == MCW_OK &&
+                  v64[0] >= 0 && v64[0] < 1 && v64[1] >= 0 && v64[1] < 1 &&
+                  mcw_square_to_spherical_triangle_pdf_f64_n(1, w64, t64, p64) == MCW_OK &&
+                  isfinite(p64[0]),
+              "inverse of the unit direction (0.707, 0, 0.707): in [0, 1) (f64 reproducer)",
+              "spherical_triangle_to_square_f64");
+    }
+    {
+        /* the same directions, one vertex 1e-30 (f32) / 1e-300 (f64) times nearer */
+        const float a32[9] = {1, 0.1f, 0.2f, 0.1f, 1, 0.3f, 0.2f, 0.1f, 1};
+        float b32[9], w32[3], pa[1], pb[1];
+        const double a64[9] = {1, 0.1, 0.2, 0.1, 1, 0.3, 0.2, 0.1, 1};
+        double b64[9], wd[3], qa[1], qb[1];
+        const float u32[2] = {0.3f, 0.6f};
+        const double ud[2] = {0.3, 0.6};
+        int k;
+        for (k = 0; k < 9; ++k) {
+            b32[k] = k < 3 ? a32[k] * 1e-30f : a32[k];
+            b64[k] = k >= 6 ? a64[k] * 1e-300 : a64[k];
+        }
+        SPH_CHECK(float, f32, b32, 1e-5, "vertices 1e-30 apart in scale (f32)");
+        SPH_CHECK(double, f64, b64, 1e-12, "vertices 1e-300 apart in scale (f64)");
+        check(mcw_square_to_spherical_triangle_f32_n(1, u32, a32, w32) == MCW_OK &&
+                  mcw_square_to_spherical_triangle_pdf_f32_n(1, w32, a32, pa) == MCW_OK &&
+                  mcw_square_to_spherical_triangle_pdf_f32_n(1, w32, b32, pb) == MCW_OK &&
+                  isfinite(pa[0]) && fabsf(pb[0] / pa[0] - 1) < 1e-5f,
+              "spread vertices: the pdf of the normalised triangle (f32)", "spherical_triangle");
+        check(mcw_square_to_spherical_triangle_f64_n(1, ud, a64, wd) == MCW_OK &&
+                  mcw_square_to_spherical_triangle_pdf_f64_n(1, wd, a64, qa) == MCW_OK &&
+                  mcw_square_to_spherical_triangle_pdf_f64_n(1, wd, b64, qb) == MCW_OK &&
+                  isfinite(qa[0]) && fabs(qb[0] / qa[0] - 1) < 1e-13,
+              "spread vertices: the pdf of the normalised triangle (f64)", "spherical_triangle");
+    }
+}
+
 int main(void) {
     forged_header();
     cap_limits();
     denormal_weights();
     exponential_scales();
+    spherical_triangle_spread();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

@@ -437,6 +437,34 @@ static inline MCW_VEC3 MCW_FN(mcw__unit_difference)(MCW_VEC3 e, MCW_VEC3 p0, MCW
     return MCW_FN(mcw__scale3)(MCW_FN(mcw__sub3)(e, MCW_FN(mcw__scale3)(base, dr)), MCW_FN(mcw__div_ieee)(1, far1 ? r1 : r0));
 }
 
+/* p 2^e, exactly (each coordinate by ldexp: no overflow of 2^e itself). */
+static inline MCW_VEC3 MCW_FN(mcw__ldexp3)(MCW_VEC3 p, int e) {
+    return MCW_FN(mcw_make_vec3)(MCW_LDEXP(p.x, e), MCW_LDEXP(p.y, e), MCW_LDEXP(p.z, e));
+}
+
+/* |v| without underflow or overflow of the squares: the root of the squares of v scaled
+ * by a power of two (exactly), scaled back; bit for bit sqrt(v.v) where that neither
+ * under- nor overflows (an even power of two passes through the square root exactly).
+ * 0 for v = 0. */
+static inline MCW_T MCW_FN(mcw__norm3_scaled)(MCW_VEC3 v) {
+    MCW_T m = MCW_FN(mcw__max_abs3)(v);
+    int e = m > 0 && isfinite(m) ? MCW_ILOGB(m) : 0;
+    return MCW_LDEXP(MCW_FN(mcw__norm3)(MCW_FN(mcw__ldexp3)(v, -e)), e);
+}
+
+/* Vertices whose largest coordinates differ by more than a factor 2^12 (float32) or
+ * 2^26 (float64), about 1 / sqrt(eps), are scaled one by one (see
+ * mcw_spherical_triangle_setup).  Within that spread the setup's compensated products
+ * keep their precision; beyond it the first-order error terms of the triple product
+ * (eps^2 |p_max|^2) outgrow the result, and products of short vertices underflow: pdf 0
+ * at the samples from a 2^29 spread in float32, 2^70 in float64, NaN edge normals from
+ * 2^35 / 2^380 (found by fuzz_warps). */
+#if MCW_PREC == 32
+#define MCW__SPH_TRI_SPREAD_MIN MCW_R(2.44140625e-04) /* 2^-12 */
+#else
+#define MCW__SPH_TRI_SPREAD_MIN MCW_R(1.4901161193847656e-08) /* 2^-26 */
+#endif
+
 /** Prepare a spherical triangle for sampling: the triangle with vertices p0, p1, p2
  *  as seen from the origin (the vertices need not be unit: pass the light's vertices
  *  minus the shading point).  Solid angle by J. Van Oosterom, J. Strackee, "The Solid
@@ -464,7 +492,7 @@ static inline MCW_VEC3 MCW_FN(mcw__unit_difference)(MCW_VEC3 e, MCW_VEC3 p0, MCW
  *  short of that is served (measured: every sample within 3 ulp of the exact edges). */
 static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1, MCW_VEC3 p2,
                                                        MCW_FN(mcw_spherical_triangle) *out) {
-    MCW_T big, scale, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, vos_den, omega;
+    MCW_T big, n0, n1, n2, r0, r1, r2, r012, trip, t, abs_t, sgn, vos_den, omega;
     MCW_T l_ab, l_bc, l_ca, l_max, mm, m_min;
     MCW_VEC3 e1, a, b, c, db, dbc, n_ab, n_bc, n_ca, m;
     int ok = MCW_FN(mcw__finite3)(p0) && MCW_FN(mcw__finite3)(p1) && MCW_FN(mcw__finite3)(p2);
@@ -473,11 +501,27 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     big = MCW_FN(mcw__max_abs3)(p2) > big ? MCW_FN(mcw__max_abs3)(p2) : big;
     ok = ok && big > 0;
     if (ok) {
-        /* exact scaling: the largest coordinate in [1, 2) */
-        scale = MCW_LDEXP(MCW_R(1.0), -MCW_ILOGB(big));
-        p0 = MCW_FN(mcw__scale3)(p0, scale);
-        p1 = MCW_FN(mcw__scale3)(p1, scale);
-        p2 = MCW_FN(mcw__scale3)(p2, scale);
+        /* exact scaling: the largest coordinate in [1, 2) (ldexp of each coordinate, not
+         * a product with 2^-e, which overflows when the largest is a denormal) */
+        int e = MCW_ILOGB(big);
+        MCW_T m0, m1, m2;
+        p0 = MCW_FN(mcw__ldexp3)(p0, -e);
+        p1 = MCW_FN(mcw__ldexp3)(p1, -e);
+        p2 = MCW_FN(mcw__ldexp3)(p2, -e);
+        /* vertices at distances more than 2^MCW__SPH_TRI_SPREAD apart: each scaled on its
+         * own (the same directions, hence the same spherical triangle), so that no product
+         * of a short vertex with another underflows (the cross products, the triple
+         * product, D); nearer ones keep the common scale, whose exact edges give tiny
+         * triangles their relative precision */
+        m0 = MCW_FN(mcw__max_abs3)(p0);
+        m1 = MCW_FN(mcw__max_abs3)(p1);
+        m2 = MCW_FN(mcw__max_abs3)(p2);
+        if (m0 > 0 && m1 > 0 && m2 > 0 &&
+            (m0 < MCW__SPH_TRI_SPREAD_MIN || m1 < MCW__SPH_TRI_SPREAD_MIN || m2 < MCW__SPH_TRI_SPREAD_MIN)) {
+            p0 = MCW_FN(mcw__ldexp3)(p0, -MCW_ILOGB(m0));
+            p1 = MCW_FN(mcw__ldexp3)(p1, -MCW_ILOGB(m1));
+            p2 = MCW_FN(mcw__ldexp3)(p2, -MCW_ILOGB(m2));
+        }
     }
     {
         /* Van Oosterom-Strackee's denominator
@@ -530,9 +574,9 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     n_ab = MCW_FN(mcw__cross3_acc)(p0, p1);
     n_bc = MCW_FN(mcw__cross3_acc)(p1, p2);
     n_ca = MCW_FN(mcw__cross3_acc)(p2, p0);
-    l_ab = MCW_FN(mcw__norm3)(n_ab);
-    l_bc = MCW_FN(mcw__norm3)(n_bc);
-    l_ca = MCW_FN(mcw__norm3)(n_ca);
+    l_ab = MCW_FN(mcw__norm3_scaled)(n_ab);
+    l_bc = MCW_FN(mcw__norm3_scaled)(n_bc);
+    l_ca = MCW_FN(mcw__norm3_scaled)(n_ca);
     out->n_ab = MCW_FN(mcw__scale3)(n_ab, MCW_FN(mcw__div_ieee)(sgn, l_ab));
     out->n_bc = MCW_FN(mcw__scale3)(n_bc, MCW_FN(mcw__div_ieee)(sgn, l_bc));
     out->n_ca = MCW_FN(mcw__scale3)(n_ca, MCW_FN(mcw__div_ieee)(sgn, l_ca));
@@ -579,7 +623,9 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
      * scaled equations, and, without the hemisphere test, every height above 4 slacks */
     ok = ok && omega >= 16 * MCW_MIN_NORMAL && isfinite(out->inv_t) &&
          isfinite(out->cot_half[0]) && isfinite(out->cot_half[1]) && isfinite(out->kt[0]) &&
-         isfinite(out->kt[1]) && (m_min > MCW_R(0.0625) * mm || abs_t > 4 * MCW_SUPPORT_SLACK * l_max);
+         isfinite(out->kt[1]) && MCW_FN(mcw__finite3)(out->n_ab) && MCW_FN(mcw__finite3)(out->n_bc) &&
+         MCW_FN(mcw__finite3)(out->n_ca) && isfinite(out->sin_v[0]) && isfinite(out->sin_v[1]) &&
+         (m_min > MCW_R(0.0625) * mm || abs_t > 4 * MCW_SUPPORT_SLACK * l_max);
     if (!ok) {
         MCW_VEC3 nan3 = MCW_FN(mcw_make_vec3)(MCW_NAN, MCW_NAN, MCW_NAN);
         int k;
@@ -781,3 +827,4 @@ static inline MCW_VEC2 MCW_FN(mcw_spherical_triangle_to_square)(MCW_VEC3 w,
 }
 
 #undef MCW__SEL
+#undef MCW__SPH_TRI_SPREAD_MIN
