@@ -479,7 +479,8 @@ static inline MCW_T MCW_FN(mcw__norm3_scaled)(MCW_VEC3 v) {
  *  the angle-sum forms lose everything below ~1e-4 sr in float32).  The edge normals come
  *  from fma-compensated cross products of the vertices (accurate for tiny edges and for
  *  edges near 180 degrees alike).  The vertices are first scaled by a power of two
- *  (exactly) so that no square overflows.  Both windings are accepted.  Returns MCW_OK,
+ *  (exactly) so that no square overflows, and each on its own when their scales differ
+ *  by more than MCW__SPH_TRI_SPREAD_MIN (the directions, hence the triangle, unchanged).  Both windings are accepted.  Returns MCW_OK,
  *  or MCW_ERR_PARAM - MCW__PID_triangle (the struct then holds NaN, so every function
  *  gives NaN) when: a coordinate is not finite or a vertex is the origin; omega is 0 or
  *  below 16 times the smallest normal number (vertices coplanar with the origin,
