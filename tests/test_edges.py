@@ -128,6 +128,42 @@ def test_direction_arguments_must_be_unit_vectors(w):
                 assert said == pytest.approx(norm, rel=1e-6, abs=1e-30), (said, norm)
 
 
+FUNCS = [f for f in mcwarp.functions() if f.dim_in == 3]
+
+
+@pytest.mark.parametrize("f", FUNCS, ids=[f.name for f in FUNCS])
+def test_function_directions_must_be_unit_vectors(f):
+    """The non-warp functions of a 3-D point (MCW_FUNCTIONS) take it as a direction, with the
+    warps' rule: beyond 2^-10 Python raises naming the row, C returns 0 and MCW_ERR_INPUT."""
+    from cases import DEFAULTS
+    args = [DEFAULTS[p.name][1] for p in f.params]
+    fn = f.function
+    for dtype in DTYPES:
+        w = np.random.default_rng(11).normal(size=(16, 3))
+        w[:, 2] = np.abs(w[:, 2])
+        x = (w / np.linalg.norm(w, axis=1)[:, None]).astype(dtype)
+        ref = fn(x, *args)
+        assert np.all(np.isfinite(ref)) and np.all(ref >= 0)
+        near = (x.astype(np.float64) * math.sqrt(1 + 2.0 ** -11)).astype(dtype)
+        assert np.all(np.isfinite(fn(near, *args)))
+        for scale in (2.0, 0.0, math.sqrt(1 + 2.0 ** -9), 1e30):
+            bad = x.copy()
+            bad[5] = (x[5].astype(np.float64) * scale).astype(dtype)
+            with pytest.raises(ValueError, match=rf"{f.name}: w must be unit vectors "
+                               rf".*w\[5\] = .* has norm \S+; 1 of 16 points"):
+                fn(bad, *args)
+            # C: value 0 at the bad row, the others the bits of the valid call
+            tag, ct = ("f32", "float") if dtype == np.float32 else ("f64", "double")
+            out = np.full(16, 7.0, dtype=dtype)
+            keep = [np.array(a, dtype=dtype) for a in args]  # alive during the call
+            cargs = [float(a) if a.ndim == 0 else ffi.cast(f"{ct} *", ffi.from_buffer(a)) for a in keep]
+            status = getattr(lib, f"mcw_{f.name}_{tag}_n")(
+                16, ffi.cast(f"{ct} *", ffi.from_buffer(bad)), *cargs,
+                ffi.cast(f"{ct} *", ffi.from_buffer(out)))
+            assert status == lib.MCW_ERR_INPUT
+            assert out[5] == 0 and np.array_equal(np.delete(out, 5), np.delete(ref, 5))
+
+
 def test_the_issue_example_raises_and_c_returns_zero():
     with pytest.raises(ValueError, match=r"w\[0\] = \[0.0, 0.0, 2.0\] has norm 2\b"):
         mcwarp.square_to_cosine_hemisphere_pdf([[0, 0, 2.0]])

@@ -869,7 +869,10 @@ def _function_docstring(f):
               *_THREADS_DOC,
               "", "Returns", "-------", "ndarray, shape (...), the dtype of the input",
               "", "Raises", "------",
-              "ValueError if a point is not finite or a parameter is out of range.",
+              ("ValueError if a point is not finite or not a unit vector (| |w|^2 - 1 | > "
+               "2^-10, ``mcwarp.UNIT_TOLERANCE``; C returns 0 there), or a parameter is out "
+               "of range." if f.dim_in == 3 else
+               "ValueError if a point is not finite or a parameter is out of range."),
               "", "Notes", "-----", f"Source: {f.ref}.", "",
               f"C: ``mcw_{f.name}_f32`` / ``_f64`` (scalar, static inline, ``mcwarp/{f.module}.h``) "
               f"and ``mcw_{f.name}_f32_n`` / ``_f64_n`` (batch, ``mcwarp/batch.h``)."]
@@ -885,7 +888,9 @@ def _make_plain(entry):
     f = Function(name=_string(entry.name), module=_string(entry.module), doc=_string(entry.doc),
                  ref=_string(entry.ref), dim_in=entry.dim_in,
                  params=tuple(PARAMS[n] for n in names))
-    fn = _numpy_function(f.name, _function_argname(f), f.dim_in, 1, f.params)
+    # a 3-D point is a direction: the warps' unit rule (C: 0 and MCW_ERR_INPUT beyond 2^-10)
+    bad = _bad_dir(_function_argname(f)) if f.dim_in == 3 else None
+    fn = _numpy_function(f.name, _function_argname(f), f.dim_in, 1, f.params, bad)
     fn.__doc__ = _function_docstring(f)
     f = dataclasses.replace(f, function=fn)
     fn.function = f

@@ -2,6 +2,7 @@
  * to break a documented promise, one check each, kept after the fix (docs/robustness.md,
  * "Fuzzing").  Run by `make test-c`. */
 #include "mcwarp/batch.h"
+#include "mcwarp/microfacet.h"
 #include "mcwarp/tabulated.h"
 
 #include <float.h>
@@ -111,10 +112,62 @@ static void forged_header(void) {
           "forged 2-D header with overflowing size refused", "distribution2d");
 }
 
+/* fuzz_warps: the concentric disk's inverse of a point so far off the disk that |p|^2
+ * overflows, (-3.4e38, 0) in float32, gave NaN with MCW_OK (r = Inf, then 0 * Inf); a
+ * point off the disk has a finite u in [0, 1 - ulp], the edge it is clamped to. */
+static void disk_far_off(void) {
+    const float p32[4] = {-3.4e38f, 0.0f, 3.0e20f, 0.0f};
+    const double p64[4] = {-1.7e308, 0.0, 0.0, 1e200};
+    float u32[4], d32[2];
+    double u64[4];
+    int k, ok = 1;
+    check(mcw_uniform_disk_to_square_concentric_f32_n(2, p32, u32) == MCW_OK,
+          "far off the disk: MCW_OK (f32)", "disk_concentric");
+    check(mcw_uniform_disk_to_square_concentric_f64_n(2, p64, u64) == MCW_OK,
+          "far off the disk: MCW_OK (f64)", "disk_concentric");
+    for (k = 0; k < 4; ++k) ok &= u32[k] >= 0 && u32[k] < 1 && u64[k] >= 0 && u64[k] < 1;
+    check(ok, "far off the disk: u finite in [0, 1 - ulp]", "disk_concentric");
+    check(u32[0] == 0.0f && u32[1] == 0.5f && u64[2] == 0.5f && u64[3] == 1 - DBL_EPSILON / 2,
+          "far off the disk: the edge it is clamped to", "disk_concentric");
+    check(mcw_square_to_uniform_disk_pdf_f32_n(2, p32, d32) == MCW_OK && d32[0] == 0 &&
+              d32[1] == 0, "far off the disk: pdf 0", "disk_pdf");
+}
+
+/* fuzz_warps: the non-warp functions of a direction (MCW_FUNCTIONS) took it as given:
+ * ggx_lambda, ggx_g1, ggx_g2 of the zero vector gave NaN with MCW_OK, D(m) of a huge m
+ * Inf or a scaled value.  Now a direction off | |w|^2 - 1 | <= 2^-10 gives 0 and
+ * MCW_ERR_INPUT (the warps' rule), and a unit w the value it had. */
+static void function_directions(void) {
+    const double alpha[2] = {0.3, 0.3}, wi[3] = {0.0, 0.6, 0.8};
+    const double w[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 1e30, 0.0, 0.6, 0.8};
+    const float alpha32[2] = {0.3f, 0.3f}, w32[6] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 2.0f};
+    double out[3];
+    float out32[2];
+    int s;
+    s = mcw_ggx_lambda_f64_n(3, w, alpha, out);
+    check(s == MCW_ERR_INPUT && out[0] == 0 && out[1] == 0 &&
+              out[2] == mcw_ggx_lambda_f64(mcw_make_vec3_f64(0.0, 0.6, 0.8), mcw_make_vec2_f64(0.3, 0.3)),
+          "ggx_lambda of 0 and 1e30 z: 0, MCW_ERR_INPUT; unit w unchanged", "ggx_lambda");
+    s = mcw_ggx_g1_f64_n(3, w, alpha, out);
+    check(s == MCW_ERR_INPUT && out[0] == 0 && out[1] == 0 && out[2] > 0 && out[2] <= 1,
+          "ggx_g1 of the zero vector: 0, MCW_ERR_INPUT", "ggx_g1");
+    s = mcw_ggx_g2_f64_n(3, w, alpha, wi, out);
+    check(s == MCW_ERR_INPUT && out[0] == 0 && out[1] == 0 && out[2] > 0 && out[2] <= 1,
+          "ggx_g2 of the zero vector: 0, MCW_ERR_INPUT", "ggx_g2");
+    s = mcw_ggx_d_f64_n(3, w, alpha, out);
+    check(s == MCW_ERR_INPUT && out[0] == 0 && out[1] == 0 && isfinite(out[2]) && out[2] > 0,
+          "ggx_d of a huge m: 0, MCW_ERR_INPUT", "ggx_d");
+    s = mcw_beckmann_d_f32_n(2, w32, alpha32, out32);
+    check(s == MCW_ERR_INPUT && out32[0] == 0 && out32[1] == 0,
+          "beckmann_d of (0, 0, 0), (0, 0, 2): 0, MCW_ERR_INPUT", "beckmann_d");
+}
+
 int main(void) {
     forged_header();
     cap_limits();
     denormal_weights();
+    disk_far_off();
+    function_directions();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

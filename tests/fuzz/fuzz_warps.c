@@ -14,6 +14,8 @@
 #include "fuzz_common.h"
 
 enum { FZ_FWD, FZ_PDF, FZ_INV, FZ_FUNC };
+/* classes of input points (fuzz_warps_body.h, fz_classify) */
+enum { FZ_GOOD, FZ_NONFINITE, FZ_NONUNIT, FZ_BADU };
 
 #define MCW_PREC 32
 #include "mcwarp/impl/prec_begin.h"

@@ -120,37 +120,6 @@ static int MCW_FN(fz_finite)(const MCW_T *x, int dim) {
     return 1;
 }
 
-/* Entry points with a violation found and not yet fixed (docs/robustness.md, "Fuzzing",
- * open findings): their output checks are skipped unless MCWARP_FUZZ_STRICT is set; the
- * status, the NULL / size checks and the sanitizers still apply.  Empty this list as the
- * findings are fixed. */
-static int MCW_FN(fz_known_open)(const char *name) {
-    static const char *const open_findings[] = {
-        "square_to_spherical_triangle", /* valid-looking thin triangles: NaN samples */
-        "spherical_triangle_to_square", /* the same triangles: NaN u for unit directions */
-    };
-    size_t k;
-    if (getenv("MCWARP_FUZZ_STRICT")) return 0;
-    for (k = 0; k < sizeof open_findings / sizeof open_findings[0]; ++k)
-        if (!strncmp(name, open_findings[k], strlen(open_findings[k]))) return 1;
-    return 0;
-}
-
-/* A parameter of extreme magnitude: some component nonzero and below sqrt(min normal),
- * or above 1 / sqrt(min normal), where products of parameters under- or overflow. */
-static int MCW_FN(fz_extreme)(const MCW_FN(fz_entry) * e, MCW_T *const *pv) {
-    int k, j;
-    for (k = 0; e->pids[k] >= 0; ++k) {
-        int id = e->pids[k];
-        for (j = 0; j < mcw_param_get((size_t)id)->size; ++j) {
-            MCW_T a = MCW_FABS(pv[id][j]);
-            if ((a > 0 && a < MCW_SQRT_MIN) || (a > 1 / MCW_SQRT_MIN && a < (MCW_T)INFINITY))
-                return 1;
-        }
-    }
-    return 0;
-}
-
 /* A distinctive finite value marking outputs not yet written. */
 #define FZ_SENTINEL MCW_R(-12345.678)
 
@@ -170,14 +139,75 @@ static int MCW_FN(fz_is_param_error)(const MCW_FN(fz_entry) * e, int status) {
     return 0;
 }
 
-/* The checks on the outputs of one call (see docs/robustness.md, "Fuzzing"). */
+/* The documented-bad input points (docs/robustness.md, "Edge inputs"), classified as the
+ * library classifies them: FZ_GOOD, FZ_NONFINITE (a component NaN or +-Inf), FZ_NONUNIT (a
+ * finite direction argument -- a point of a sphere / hemisphere warp's pdf or inverse, or
+ * of a 3-D function -- with | |w|^2 - 1 | > mcw_unit_tolerance(), |w|^2 summed in the
+ * point's precision as impl/common.inl's mcw__bad_dir3 sums it, so the boundary is the
+ * library's), FZ_BADU (a forward map's u outside [0, 1]). */
+static int MCW_FN(fz_classify)(const MCW_FN(fz_entry) * e, const MCW_T *x) {
+    int k;
+    if (!MCW_FN(fz_finite)(x, e->din)) return FZ_NONFINITE;
+    if (e->kind == FZ_FWD) {
+        for (k = 0; k < e->din; ++k)
+            if (!(x[k] >= 0 && x[k] <= 1)) return FZ_BADU;
+        return FZ_GOOD;
+    }
+    if (e->din == 3 && (e->kind == FZ_FUNC || !strcmp(e->domain, "sphere") ||
+                        !strcmp(e->domain, "hemisphere"))) {
+        MCW_T d = (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) - 1;
+        if (!((double)MCW_FABS(d) <= mcw_unit_tolerance())) return FZ_NONUNIT;
+    }
+    return FZ_GOOD;
+}
+
+/* A good point clearly off the warp's domain (by more than FZ_TOL), where the pdf is 0;
+ * domains without an outside (sphere, line, plane) and the 3-D triangle are not tested. */
+static int MCW_FN(fz_off_domain)(const char *domain, const MCW_T *x, MCW_T *const *pv) {
+    const MCW_T t = FZ_TOL;
+    if (!strcmp(domain, "interval")) return x[0] < -t || x[0] > 1 + t;
+    if (!strcmp(domain, "symmetric_interval")) return x[0] < -1 - t || x[0] > 1 + t;
+    if (!strcmp(domain, "half_line"))
+        return x[0] < -t || x[0] > pv[MCW__PID_x_max][0] * (1 + t);
+    if (!strcmp(domain, "square"))
+        return x[0] < -t || x[0] > 1 + t || x[1] < -t || x[1] > 1 + t;
+    if (!strcmp(domain, "symmetric_square"))
+        return x[0] < -1 - t || x[0] > 1 + t || x[1] < -1 - t || x[1] > 1 + t;
+    if (!strcmp(domain, "disk")) return x[0] * x[0] + x[1] * x[1] > 1 + t;
+    if (!strcmp(domain, "triangle")) return x[0] < -t || x[1] < -t || x[0] + x[1] > 1 + t;
+    if (!strcmp(domain, "hemisphere")) return x[2] < -t;
+    return 0;
+}
+
+static void MCW_FN(fz_report)(const MCW_FN(fz_entry) * e, size_t n, size_t i, const MCW_T *x,
+                              const MCW_T *y, MCW_T *const *pv, int status, int cls,
+                              const char *why) {
+    static const char *const cls_name[] = {"good", "non-finite", "non-unit", "u outside [0, 1]"};
+    char buf[400];
+    int len = 0, k;
+    for (k = 0; k < e->din; ++k)
+        len += snprintf(buf + len, sizeof buf - (size_t)len, " %.17g", (double)x[k]);
+    len += snprintf(buf + len, sizeof buf - (size_t)len, " ->");
+    for (k = 0; k < e->dout; ++k)
+        len += snprintf(buf + len, sizeof buf - (size_t)len, " %.17g", (double)y[k]);
+    for (k = 0; e->pids[k] >= 0; ++k) {
+        int j, id = e->pids[k];
+        len += snprintf(buf + len, sizeof buf - (size_t)len, "; %s", mcw_param_get((size_t)id)->name);
+        for (j = 0; j < mcw_param_get((size_t)id)->size; ++j)
+            len += snprintf(buf + len, sizeof buf - (size_t)len, " %.17g", (double)pv[id][j]);
+    }
+    FZ_FAIL("%s_f%d_n: output %s (n=%zu, point %zu, status %d, input %s:%s)", e->name,
+            MCW_PREC, why, n, i, status, cls_name[cls], buf);
+}
+
+/* The checks on the outputs of one call: the documented contract, point by point (see
+ * docs/robustness.md, "Fuzzing").  No tolerance: every entry, every parameter the
+ * validators accept (extreme magnitudes included), every point. */
 static void MCW_FN(fz_check)(const MCW_FN(fz_entry) * e, size_t n, const MCW_T *in, MCW_T *out,
                              MCW_T *const *pv, int status) {
     size_t i, nbad = 0;
     int k;
     const int din = e->din, dout = e->dout;
-    const int strict = getenv("MCWARP_FUZZ_STRICT") != NULL;
-    const int extreme = MCW_FN(fz_extreme)(e, pv) || MCW_FN(fz_known_open)(e->name);
     MCW_FN(fz_check_status)(e, status, n);
     if (MCW_FN(fz_is_param_error)(e, status)) { /* parameters first: nothing written */
         for (i = 0; i < n * (size_t)dout; ++i)
@@ -188,77 +218,56 @@ static void MCW_FN(fz_check)(const MCW_FN(fz_entry) * e, size_t n, const MCW_T *
     }
     for (i = 0; i < n; ++i) {
         const MCW_T *x = in + i * (size_t)din, *y = out + i * (size_t)dout;
-        int bad = !MCW_FN(fz_finite)(x, din), nan_out = 0;
+        const int cls = MCW_FN(fz_classify)(e, x);
+        int nan_out = 0, all_nan = 1;
         const char *why = NULL;
-        if (e->kind == FZ_FWD)
-            for (k = 0; k < din; ++k) bad |= !(x[k] >= 0 && x[k] <= 1);
-        nbad += (size_t)bad;
+        nbad += cls != FZ_GOOD;
         for (k = 0; k < dout; ++k) {
             if (y[k] == FZ_SENTINEL)
                 FZ_FAIL("%s_f%d_n(n=%zu): out[%zu][%d] not written (status %d)", e->name,
                         MCW_PREC, n, i, k, status);
             nan_out |= y[k] != y[k];
+            all_nan &= y[k] != y[k];
         }
-        /* A bad input point of a forward map may give NaN (or be clamped, then it must
-         * be valid). */
-        if (bad && nan_out && e->kind == FZ_FWD) continue;
-        /* Tolerated unless MCWARP_FUZZ_STRICT is set (docs/robustness.md, "Fuzzing"): any
-         * value from a pdf, inverse or function at a point off its support, non-finite or
-         * not (a non-unit or zero direction, a point outside the disk ...: their
-         * semantics are the edge table's), and non-finite results under a parameter of
-         * extreme magnitude.  On the support every check holds. */
-        if (!strict && e->kind != FZ_FWD &&
-            MCW_FN(fz_domain_fails)(e->kind == FZ_FUNC ? "sphere" : e->domain, x, din, pv))
-            continue;
-        if (!strict && extreme) continue;
-        if (e->kind == FZ_FWD) {
-            why = MCW_FN(fz_domain_fails)(e->domain, y, dout, pv);
-        } else if (e->kind == FZ_INV) {
-            for (k = 0; k < dout && !why; ++k)
-                if (!(y[k] >= 0 && y[k] < 1)) why = "u outside [0, 1)";
-        } else { /* pdf or function: a finite value >= 0 */
-            if (!(y[0] >= 0 && isfinite(y[0]))) why = "not finite and >= 0";
-        }
-        if (why) {
-            char buf[400];
-            int len = 0;
-            for (k = 0; k < din; ++k)
-                len += snprintf(buf + len, sizeof buf - (size_t)len, " %.17g", (double)x[k]);
-            len += snprintf(buf + len, sizeof buf - (size_t)len, " ->");
-            for (k = 0; k < dout; ++k)
-                len += snprintf(buf + len, sizeof buf - (size_t)len, " %.17g", (double)y[k]);
-            for (k = 0; e->pids[k] >= 0; ++k) {
-                int j, id = e->pids[k];
-                len += snprintf(buf + len, sizeof buf - (size_t)len, "; %s", mcw_param_get((size_t)id)->name);
-                for (j = 0; j < mcw_param_get((size_t)id)->size; ++j)
-                    len += snprintf(buf + len, sizeof buf - (size_t)len, " %.17g", (double)pv[id][j]);
+        if (cls == FZ_NONUNIT) { /* pdf and function exactly 0, inverse NaN */
+            if (e->kind == FZ_INV ? !all_nan : !(y[0] == 0))
+                why = e->kind == FZ_INV ? "not NaN at a non-unit direction"
+                                        : "not 0 at a non-unit direction";
+        } else if (cls != FZ_GOOD && nan_out) {
+            /* a non-finite point (or u outside [0, 1]): NaN propagates ... */
+        } else { /* ... or the value is clamped, then it is a value of its kind */
+            if (e->kind == FZ_FWD) {
+                why = MCW_FN(fz_domain_fails)(e->domain, y, dout, pv);
+            } else if (e->kind == FZ_INV) {
+                for (k = 0; k < dout && !why; ++k)
+                    if (!(y[k] >= 0 && y[k] < 1)) why = "u outside [0, 1)";
+            } else if (!(y[0] >= 0 && isfinite(y[0]))) {
+                why = "not finite and >= 0";
+            } else if (e->kind == FZ_PDF && cls == FZ_GOOD &&
+                       MCW_FN(fz_off_domain)(e->domain, x, pv) && !(y[0] == 0)) {
+                why = "not 0 off the domain";
             }
-            FZ_FAIL("%s_f%d_n: output %s (n=%zu, point %zu, status %d, input %s:%s)", e->name,
-                    MCW_PREC, why, n, i, status, bad ? "bad" : "good", buf);
         }
+        if (why) MCW_FN(fz_report)(e, n, i, x, y, pv, status, cls, why);
     }
-    /* Status against the inputs: INPUT exactly when some input was non-finite (forward
-     * maps: or outside [0, 1]); pdfs, inverses and functions may also refuse finite points
-     * off their support (tolerant: see docs/robustness.md). */
+    /* Status against the inputs: MCW_ERR_INPUT exactly when some point is documented-bad. */
     if (nbad && status != MCW_ERR_INPUT)
         FZ_FAIL("%s_f%d_n(n=%zu): %zu bad input points but status %d", e->name, MCW_PREC, n,
                 nbad, status);
-    if (!nbad && status != MCW_OK && e->kind == FZ_FWD)
-        FZ_FAIL("%s_f%d_n(n=%zu): every u in [0, 1] but status %d", e->name, MCW_PREC, n,
+    if (!nbad && status != MCW_OK)
+        FZ_FAIL("%s_f%d_n(n=%zu): every point good but status %d", e->name, MCW_PREC, n,
                 status);
 }
 
-/* A forward map's samples have a pdf > 0 (finite) and an inverse in [0, 1). */
+/* A forward map's samples have a pdf > 0 (finite) and an inverse in [0, 1), with MCW_OK. */
 static void MCW_FN(fz_check_pair)(const MCW_FN(fz_entry) * e, size_t n, const MCW_T *u,
                                   const MCW_T *x, MCW_T *const *pv) {
-    const int lax = (getenv("MCWARP_FUZZ_STRICT") == NULL && MCW_FN(fz_extreme)(e, pv)) ||
-                    MCW_FN(fz_known_open)(e->name);
     MCW_T *p = (MCW_T *)fz_alloc(n, sizeof(MCW_T));
     MCW_T *v = (MCW_T *)fz_alloc(n * (size_t)e->din, sizeof(MCW_T));
     size_t i;
-    int s = e->pdf(n, x, pv, p), k;
-    if (s != MCW_OK && !lax) FZ_FAIL("%s_pdf_f%d_n of its own samples: status %d", e->name, MCW_PREC, s);
-    for (i = 0; i < n && !lax; ++i)
+    int s = e->pdf(n, x, pv, p);
+    if (s != MCW_OK) FZ_FAIL("%s_pdf_f%d_n of its own samples: status %d", e->name, MCW_PREC, s);
+    for (i = 0; i < n; ++i)
         if (!(p[i] > 0 && isfinite(p[i])))
             FZ_FAIL("%s_pdf_f%d_n of its sample: not finite and > 0 (sample %zu, u = %.9g %.9g, "
                     "pdf %g, first parameter %.17g)", e->name, MCW_PREC, i,
@@ -267,15 +276,14 @@ static void MCW_FN(fz_check_pair)(const MCW_FN(fz_entry) * e, size_t n, const MC
                     e->pids[0] >= 0 ? (double)pv[e->pids[0]][0] : 0.0);
     if (e->inv) {
         s = e->inv(n, x, pv, v);
-        if (s != MCW_OK && !lax)
+        if (s != MCW_OK)
             FZ_FAIL("inverse of %s_f%d_n of its own samples: status %d", e->name, MCW_PREC, s);
-        for (i = 0; i < n * (size_t)e->din && !lax; ++i)
+        for (i = 0; i < n * (size_t)e->din; ++i)
             if (!(v[i] >= 0 && v[i] < 1))
                 FZ_FAIL("inverse of %s_f%d_n of a sample: outside [0, 1) (u = %g, first "
                         "parameter %.17g)", e->name, MCW_PREC, (double)v[i],
                         e->pids[0] >= 0 ? (double)pv[e->pids[0]][0] : 0.0);
     }
-    (void)k;
     free(p);
     free(v);
 }

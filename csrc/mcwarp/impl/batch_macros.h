@@ -9,7 +9,8 @@
  * parameters are checked first (nothing is written if one is out of range), then the
  * pointers; every output is then written, and MCW_ERR_INPUT reports that some input
  * was non-finite (or outside [0, 1] for a forward map, or, for the pdf and inverse of a
- * warp whose points are directions, not a unit vector: | |w|^2 - 1 | > 2^-10).
+ * warp whose points are directions and for a function of a 3-D point, not a unit vector:
+ * | |w|^2 - 1 | > 2^-10).
  */
 #ifndef MCWARP_BATCH_MACROS_H
 #define MCWARP_BATCH_MACROS_H
@@ -278,7 +279,26 @@
 
 /* Functions that are not warps (MCW_FUNCTIONS): n points in, n values out. */
 #define MCW__FPROTOS(name, module, din, params, doc, ref) MCW__PROTO(MCW_FN_N(mcw_##name), params);
+/* A function whose point is 3-D takes a direction (m, w or wo): the batch kernel applies
+ * the warps' rule to it (impl/common.inl): | |w|^2 - 1 | > 2^-10 gives the value 0 and
+ * MCW_ERR_INPUT (mcw__bad_dir3), by a bit-exact per-point select (mcw__unit_pdf), so unit
+ * directions give the scalar function's bits.  The scalar inline functions take their
+ * directions as given (the library's own bodies call them on computed vectors). */
+#define MCW__FBAD_1 MCW__BADX_1
+#define MCW__FBAD_2 MCW__BADX_2
+#define MCW__FBAD_3 MCW__BADD_3
+#define MCW__FVAL_1(name, params) MCW_FN(mcw_##name)
+#define MCW__FVAL_2(name, params) MCW_FN(mcw_##name)
+#define MCW__FVAL_3(name, params) MCW_FN(mcw__unitfn_##name)
+#define MCW__FWRAP_1(name, params)
+#define MCW__FWRAP_2(name, params)
+#define MCW__FWRAP_3(name, params)                                                           \
+    static inline MCW_T MCW_FN(mcw__unitfn_##name)(MCW_VEC3 w params(MCW__PVDECL)) {         \
+        return MCW_FN(mcw__unit_pdf)(w, MCW_FN(mcw_##name)(w params(MCW__PARG)));            \
+    }
 #define MCW__FKERNELS(name, module, din, params, doc, ref)                                   \
-    MCW__KERNEL(MCW_FN_N(mcw_##name), din, 1, params, MCW_FN(mcw_##name), MCW__BADX_)
+    MCW__CAT(MCW__FWRAP_, din)(name, params)                                                 \
+    MCW__KERNEL(MCW_FN_N(mcw_##name), din, 1, params, MCW__CAT(MCW__FVAL_, din)(name, params), \
+                MCW__FBAD_)
 
 #endif /* MCWARP_BATCH_MACROS_H */

@@ -216,9 +216,13 @@ static inline int MCW_FN(mcw__off_unit)(MCW_VEC3 w) {
     MCW_T d = (w.x * w.x + w.y * w.y + w.z * w.z) - 1;
     return MCW_FABS(d) > MCW__UNIT_TOL;
 }
-/* A direction pdf's value p at w: p, or 0 when w is not a unit vector (bit-exact select). */
+/* A direction pdf's value p at w: p, or 0 when w is not a unit vector (bit-exact select),
+ * or NaN when a component of w is NaN (|w|^2 is NaN): a body that reads only w.z would
+ * otherwise give a plausible value, or Inf (Phong at (NaN, 1, 2): fuzz_warps). */
 static inline MCW_T MCW_FN(mcw__unit_pdf)(MCW_VEC3 w, MCW_T p) {
-    return MCW_FN(mcw__select)(MCW_FN(mcw__off_unit)(w), MCW_R(0.0), p);
+    MCW_T d = (w.x * w.x + w.y * w.y + w.z * w.z) - 1;
+    MCW_T q = p * (d == d ? MCW_R(1.0) : MCW_NAN); /* p * 1 is p, bit for bit */
+    return MCW_FN(mcw__select)(MCW_FABS(d) > MCW__UNIT_TOL, MCW_R(0.0), q);
 }
 /* A direction inverse's value u at w: u, or NaN when w is not a unit vector. */
 static inline MCW_VEC2 MCW_FN(mcw__unit_inv)(MCW_VEC3 w, MCW_VEC2 u) {

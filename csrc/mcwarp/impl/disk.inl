@@ -69,9 +69,18 @@ static inline MCW_T MCW_FN(mcw_square_to_uniform_disk_concentric_pdf)(MCW_VEC2 p
  *  disk_to_square_concentric).  Continuous everywhere (no seam); points outside the
  *  disk are clamped to the square's edge. */
 static inline MCW_VEC2 MCW_FN(mcw_uniform_disk_to_square_concentric)(MCW_VEC2 p) {
+#if MCW_PREC == 32
+    const MCW_T rmax = 3.40282347e+38f; /* the largest finite float */
+#else
+    const MCW_T rmax = 1.7976931348623157e+308;
+#endif
     MCW_T r = MCW_SQRT(p.x * p.x + p.y * p.y);
     MCW_T phi = MCW_ATAN2(p.y, p.x);
     MCW_T a, b;
+    /* |p|^2 overflowing (a point far off the disk, |p| > ~1.8e19 in float32) made r = Inf,
+     * and phi * r = 0 * Inf a NaN u on the axes (fuzz_warps: (-3.4e38, 0) gave NaN with
+     * MCW_OK); the largest finite r clamps to the same edge.  Finite r: the same bits. */
+    r = r < rmax ? r : rmax;
     if (phi < -MCW_PI_4) phi += MCW_TWO_PI; /* phi in [-pi/4, 7pi/4) */
     if (phi < MCW_PI_4) {
         a = r;
