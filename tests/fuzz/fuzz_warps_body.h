@@ -9,6 +9,12 @@
 
 #include "fuzz_values.h"
 
+#if MCW_PREC == 32
+#define FZ_PROBE_MAX FLT_MAX
+#else
+#define FZ_PROBE_MAX DBL_MAX
+#endif
+
 /* Arguments of a batch call from the parameter buffers, indexed by parameter id. */
 #define FZ_ARG(name, size) , MCW__CAT(FZ_ARG_, size)(name)
 #define FZ_ARG_1(name) pv[MCW__PID_##name][0]
@@ -288,6 +294,50 @@ static void MCW_FN(fz_check_pair)(const MCW_FN(fz_entry) * e, size_t n, const MC
     free(v);
 }
 
+/* Fixed probe points, the rows of docs/robustness.md "Edge inputs": every real call is
+ * followed by one call on these with the same (fuzzed) parameters, so the contract is
+ * checked at each documented edge for every entry and every parameter set of the corpus,
+ * whatever points the corpus happens to hold (it is minimised for coverage, and the
+ * branch-free kernels give an off-support point no edge of its own).  Forward maps get
+ * u at and one ulp beyond the edges of [0, 1], NaN and Inf; pdfs, inverses and functions
+ * points on and off bounded supports, far off (|x|^2 overflowing), non-unit and zero
+ * directions, below the hemisphere, and NaN / Inf components. */
+static size_t MCW_FN(fz_probes)(const MCW_FN(fz_entry) * e, MCW_T *x) {
+    const MCW_T big = FZ_PROBE_MAX, inf = (MCW_T)INFINITY, nan = MCW_NAN;
+    const MCW_T one_m = MCW_ONE_MINUS_EPS, one_p = 1 + MCW_EPS, tiny = MCW_MIN_NORMAL * MCW_EPS;
+    const MCW_T u1[] = {0, -MCW_R(0.0), one_m, 1, one_p, -tiny, nan, inf, -inf, MCW_R(0.5)};
+    const MCW_T u2[][2] = {{0, 0}, {1, 1}, {one_m, MCW_R(0.5)}, {-MCW_R(0.0), MCW_R(0.5)},
+                           {one_p, MCW_R(0.5)}, {MCW_R(0.5), -tiny}, {nan, MCW_R(0.5)},
+                           {MCW_R(0.5), -inf}, {MCW_R(0.5), MCW_R(0.5)}, {one_m, one_m}};
+    const MCW_T x1[] = {MCW_R(1.5), MCW_R(-0.5), 2, -MCW_R(1e30), MCW_R(1e30), big, -big,
+                        nan, inf, -inf, MCW_R(0.5), -MCW_R(0.0)};
+    const MCW_T x2[][2] = {{MCW_R(0.9375), MCW_R(0.9375)}, {MCW_R(1.5), MCW_R(0.5)},
+                           {MCW_R(-0.5), MCW_R(0.5)}, {2, 0}, {0, -2}, {-big, 0}, {big, big},
+                           {-big, -MCW_R(1e30)}, {0, MCW_R(1e30)}, {nan, MCW_R(0.5)},
+                           {inf, 0}, {MCW_R(0.5), MCW_R(0.5)}, {MCW_R(0.8), MCW_R(0.8)},
+                           {MCW_R(0.25), MCW_R(0.25)}};
+    const MCW_T x3[][3] = {{0, 0, 0}, {0, 0, 2}, {0, 0, MCW_R(1e30)}, {0, 0, -1},
+                           {0, MCW_R(0.6), MCW_R(-0.8)}, {0, MCW_R(0.6), MCW_R(0.8)},
+                           {nan, 1, 2}, {2, MCW_R(0.75), inf}, {1, 0, 0}, {big, 0, 0},
+                           {0, 0, MCW_R(1.001)}, {MCW_R(1e-30), 0, 0}, {MCW_R(-0.6), 0, MCW_R(0.8)},
+                           {0, 0, 1}, {MCW_R(0.36), MCW_R(0.48), MCW_R(0.8)}};
+    const MCW_T *src;
+    size_t count, k;
+    if (e->kind == FZ_FWD) {
+        src = e->din == 1 ? u1 : u2[0];
+        count = e->din == 1 ? sizeof u1 / sizeof u1[0] : sizeof u2 / sizeof u2[0];
+    } else if (e->din == 1) {
+        src = x1, count = sizeof x1 / sizeof x1[0];
+    } else if (e->din == 2) {
+        src = x2[0], count = sizeof x2 / sizeof x2[0];
+    } else {
+        src = x3[0], count = sizeof x3 / sizeof x3[0];
+    }
+    if (x)
+        for (k = 0; k < count * (size_t)e->din; ++k) x[k] = src[k];
+    return count;
+}
+
 /* One fuzz case of this precision. */
 static void MCW_FN(fz_run)(fz_in *in) {
     unsigned pick_lo = fz_u8(in), pick = pick_lo | (fz_u8(in) << 8);
@@ -338,6 +388,16 @@ static void MCW_FN(fz_run)(fz_in *in) {
             MCW_FN(fz_check_pair)(e, n, inp, out, pv);
         free(inp);
         free(out);
+        /* the same parameters at the fixed probe points */
+        n = MCW_FN(fz_probes)(e, NULL);
+        inp = (MCW_T *)fz_alloc(n * (size_t)e->din, sizeof(MCW_T));
+        out = (MCW_T *)fz_alloc(n * (size_t)e->dout, sizeof(MCW_T));
+        MCW_FN(fz_probes)(e, inp);
+        for (i = 0; i < n * (size_t)e->dout; ++i) out[i] = FZ_SENTINEL;
+        status = e->fn(n, inp, pv, out);
+        MCW_FN(fz_check)(e, n, inp, out, pv, status);
+        free(inp);
+        free(out);
     }
     for (k = 0; k < MCW__PID_COUNT; ++k) free(pv[k]);
 }
@@ -345,3 +405,4 @@ static void MCW_FN(fz_run)(fz_in *in) {
 #undef FZ_NTABLE
 #undef FZ_TOL
 #undef FZ_SENTINEL
+#undef FZ_PROBE_MAX
