@@ -127,7 +127,7 @@ static void disk_far_off(void) {
           "far off the disk: MCW_OK (f64)", "disk_concentric");
     for (k = 0; k < 4; ++k) ok &= u32[k] >= 0 && u32[k] < 1 && u64[k] >= 0 && u64[k] < 1;
     check(ok, "far off the disk: u finite in [0, 1 - ulp]", "disk_concentric");
-    check(u32[0] == 0.0f && u32[1] == 0.5f && u64[2] == 0.5f && u64[3] == 1 - DBL_EPSILON / 2,
+    check(u32[0] == 0.0f && u32[1] == 0.5f && u64[2] == 0.5 && u64[3] == 1 - DBL_EPSILON / 2,
           "far off the disk: the edge it is clamped to", "disk_concentric");
     check(mcw_square_to_uniform_disk_pdf_f32_n(2, p32, d32) == MCW_OK && d32[0] == 0 &&
               d32[1] == 0, "far off the disk: pdf 0", "disk_pdf");
@@ -162,12 +162,27 @@ static void function_directions(void) {
           "beckmann_d of (0, 0, 0), (0, 0, 2): 0, MCW_ERR_INPUT", "beckmann_d");
 }
 
+/* fuzz_warps: a direction pdf at a point with a NaN component gave Inf (Phong and
+ * blinn_phong_d of (NaN, 1.0000000000000002, 2), exponent 1e4: the body reads only z, and
+ * the unit check lets NaN through); non-finite points give NaN or a clamped value. */
+static void nan_component_pdf(void) {
+    const double w[6] = {NAN, 1.0000000000000002, 2.0, 0.0, 0.6, 0.8};
+    double p[2], d[2];
+    int s = mcw_square_to_phong_lobe_pdf_f64_n(2, w, 1e4, p);
+    int t = mcw_blinn_phong_d_f64_n(2, w, 1e4, d);
+    check(s == MCW_ERR_INPUT && isnan(p[0]) && isfinite(p[1]) && p[1] >= 0,
+          "Phong pdf of (NaN, 1, 2): NaN, MCW_ERR_INPUT", "phong_pdf");
+    check(t == MCW_ERR_INPUT && isnan(d[0]) && isfinite(d[1]) && d[1] >= 0,
+          "blinn_phong_d of (NaN, 1, 2): NaN, MCW_ERR_INPUT", "blinn_phong_d");
+}
+
 int main(void) {
     forged_header();
     cap_limits();
     denormal_weights();
     disk_far_off();
     function_directions();
+    nan_component_pdf();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }
