@@ -104,7 +104,9 @@ static const char *MCW_FN(fz_domain_fails)(const char *domain, const MCW_T *x, i
                 lo = v[3 * j + k] < lo ? v[3 * j + k] : lo;
                 hi = v[3 * j + k] > hi ? v[3 * j + k] : hi;
             }
-            span = (MCW_FABS(lo) > MCW_FABS(hi) ? MCW_FABS(lo) : MCW_FABS(hi)) * FZ_TOL;
+            /* relative slack, plus 64 denormal ulps (rounding of denormal coordinates) */
+            span = (MCW_FABS(lo) > MCW_FABS(hi) ? MCW_FABS(lo) : MCW_FABS(hi)) * FZ_TOL +
+                   64 * (MCW_MIN_NORMAL * MCW_EPS);
             if (!(x[k] >= lo - span && x[k] <= hi + span)) return "outside the triangle's box";
         }
         return NULL;
