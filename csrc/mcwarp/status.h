@@ -12,10 +12,10 @@ enum mcw_status {
     MCW_ERR_NULL = -1,     /* a required pointer was NULL while n > 0 */
     MCW_ERR_SIZE = -2,     /* a count is too large (n * dim overflows, or > 2^32 - 1 where stated) */
     MCW_ERR_INPUT = -3,    /* some input was non-finite (or, for forward maps, outside [0, 1];
-                              for pdfs and inverses of directions, not a unit vector:
-                              | |w|^2 - 1 | > 2^-10, mcw_unit_tolerance()); every output was
-                              still written, the bad ones are NaN, clamped, or (a pdf at a
-                              non-unit direction) 0 */
+                              for pdfs, inverses and functions of directions, not a unit
+                              vector: | |w|^2 - 1 | > 2^-10, mcw_unit_tolerance()); every
+                              output was still written, the bad ones are NaN, clamped, or
+                              (a pdf or function at a non-unit direction) 0 */
     MCW_ERR_WEIGHTS = -4,  /* tables: a weight was negative, NaN or infinite */
     MCW_ERR_ZERO_SUM = -5, /* tables: every weight was zero (nothing to sample) */
     MCW_ERR_RANGE = -6,    /* tables: the interval [a, b] was empty, reversed or not finite */
