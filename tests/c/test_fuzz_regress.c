@@ -176,6 +176,32 @@ static void nan_component_pdf(void) {
           "blinn_phong_d of (NaN, 1, 2): NaN, MCW_ERR_INPUT", "blinn_phong_d");
 }
 
+/* fuzz_warps: a float32 axis so small that its squares are denormal, (6.7e-23, 1.7e-36,
+ * -3.8e-36), was normalised to length 1.03: the cone's samples were not unit vectors, and
+ * their pdf 0 and inverse NaN (MCW_ERR_INPUT).  The axis is now rescaled first. */
+static void tiny_axis(void) {
+    const float axis[3] = {6.6848931389093421e-23f, 1.7384289024814474e-36f, -3.799935080446708e-36f};
+    const float u[2] = {0.015692234039306641f, 0.5f};
+    const double axis64[3] = {1e-300, 0.0, 1e-310};
+    const double u64[2] = {0.25, 0.5};
+    float w[3], p[1], v[2];
+    double w64[3], len64;
+    float len;
+    check(mcw_square_to_uniform_cone_axis_f32_n(1, u, 0.38670402765274048f, axis, w) == MCW_OK,
+          "tiny axis: MCW_OK", "cone_axis");
+    len = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    check(fabsf(len - 1) < 1e-6f, "tiny axis: a unit sample", "cone_axis");
+    check(mcw_square_to_uniform_cone_axis_pdf_f32_n(1, w, 0.38670402765274048f, axis, p) == MCW_OK &&
+              isfinite(p[0]) && p[0] > 0 &&
+              mcw_uniform_cone_axis_to_square_f32_n(1, w, 0.38670402765274048f, axis, v) == MCW_OK &&
+              v[0] >= 0 && v[0] < 1 && v[1] >= 0 && v[1] < 1,
+          "tiny axis: pdf > 0 and u in [0, 1) at the sample", "cone_axis");
+    check(mcw_square_to_uniform_cone_axis_f64_n(1, u64, 0.3, axis64, w64) == MCW_OK,
+          "tiny axis: MCW_OK (f64)", "cone_axis");
+    len64 = w64[0] * w64[0] + w64[1] * w64[1] + w64[2] * w64[2];
+    check(fabs(len64 - 1) < 1e-14, "tiny axis: a unit sample (f64)", "cone_axis");
+}
+
 int main(void) {
     forged_header();
     cap_limits();
@@ -183,6 +209,7 @@ int main(void) {
     disk_far_off();
     function_directions();
     nan_component_pdf();
+    tiny_axis();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

@@ -46,10 +46,24 @@ static inline MCW_T MCW_FN(mcw_one_minus_cos)(MCW_VEC3 w, MCW_VEC3 a) {
  * normalised here, once per call.  Shared by every warp about an axis (phong, vmf, hg,
  * cone) and by the batch rotations of csrc/frame.c. */
 static inline int MCW_FN(mcw__param_axis)(const MCW_T *in, MCW_VEC3 *out) {
-    MCW_T len;
+#if MCW_PREC == 32
+    const int lo = -50, up = 100;
+#else
+    const int lo = -450, up = 900;
+#endif
+    MCW_T len, x, y, z;
     if (!in) return 1;
-    len = MCW_SQRT(in[0] * in[0] + in[1] * in[1] + in[2] * in[2]);
+    x = in[0], y = in[1], z = in[2];
+    len = MCW_SQRT(x * x + y * y + z * z);
+    /* A tiny axis (|a| < 2^-50 / 2^-450): its squares are denormal or 0 and len lost its
+     * precision (fuzz_warps: float32 axis (6.7e-23, 1.7e-36, -3.8e-36) was "normalised"
+     * to length 1.03, and the cone's samples were not unit).  Scaled by 2^100 / 2^900
+     * first (exact); every other axis gives the same bits as before. */
+    if (len < MCW_LDEXP(MCW_R(1.0), lo)) {
+        x = MCW_LDEXP(x, up), y = MCW_LDEXP(y, up), z = MCW_LDEXP(z, up);
+        len = MCW_SQRT(x * x + y * y + z * z);
+    }
     if (!(len > 0 && isfinite(len))) return 1;
-    *out = MCW_FN(mcw_make_vec3)(in[0] / len, in[1] / len, in[2] / len);
+    *out = MCW_FN(mcw_make_vec3)(x / len, y / len, z / len);
     return 0;
 }
