@@ -267,8 +267,10 @@ def _bad_dir(name):
             return head
         where = tuple(int(i) for i in np.argwhere(off)[0])
         row = x[where]
+        with np.errstate(over="ignore"):  # a huge row's norm is inf
+            norm = float(np.sqrt(np.sum(row.astype(np.float64) ** 2)))
         return (f"{head}: {name}[{', '.join(map(str, where))}] = {row.tolist()} has norm "
-                f"{float(np.sqrt(np.sum(row.astype(np.float64) ** 2))):.9g}; "
+                f"{norm:.9g}; "
                 f"{count} of {sq.size} points are not unit")
 
     return message
