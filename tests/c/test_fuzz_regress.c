@@ -2,6 +2,7 @@
  * to break a documented promise, one check each, kept after the fix (docs/robustness.md,
  * "Fuzzing").  Run by `make test-c`. */
 #include "mcwarp/batch.h"
+#include "mcwarp/microfacet.h"
 #include "mcwarp/tabulated.h"
 
 #include <float.h>
@@ -368,6 +369,94 @@ static void spherical_triangle_spread(void) {
                   isfinite(qa[0]) && fabs(qb[0] / qa[0] - 1) < 1e-13,
               "spread vertices: the pdf of the normalised triangle (f64)", "spherical_triangle");
     }
+/* fuzz_warps: the concentric disk's inverse of a point so far off the disk that |p|^2
+ * overflows, (-3.4e38, 0) in float32, gave NaN with MCW_OK (r = Inf, then 0 * Inf); a
+ * point off the disk has a finite u in [0, 1 - ulp], the edge it is clamped to. */
+static void disk_far_off(void) {
+    const float p32[4] = {-3.4e38f, 0.0f, 3.0e20f, 0.0f};
+    const double p64[4] = {-1.7e308, 0.0, 0.0, 1e200};
+    float u32[4], d32[2];
+    double u64[4];
+    int k, ok = 1;
+    check(mcw_uniform_disk_to_square_concentric_f32_n(2, p32, u32) == MCW_OK,
+          "far off the disk: MCW_OK (f32)", "disk_concentric");
+    check(mcw_uniform_disk_to_square_concentric_f64_n(2, p64, u64) == MCW_OK,
+          "far off the disk: MCW_OK (f64)", "disk_concentric");
+    for (k = 0; k < 4; ++k) ok &= u32[k] >= 0 && u32[k] < 1 && u64[k] >= 0 && u64[k] < 1;
+    check(ok, "far off the disk: u finite in [0, 1 - ulp]", "disk_concentric");
+    check(u32[0] == 0.0f && u32[1] == 0.5f && u64[2] == 0.5 && u64[3] == 1 - DBL_EPSILON / 2,
+          "far off the disk: the edge it is clamped to", "disk_concentric");
+    check(mcw_square_to_uniform_disk_pdf_f32_n(2, p32, d32) == MCW_OK && d32[0] == 0 &&
+              d32[1] == 0, "far off the disk: pdf 0", "disk_pdf");
+}
+
+/* fuzz_warps: the non-warp functions of a direction (MCW_FUNCTIONS) took it as given:
+ * ggx_lambda, ggx_g1, ggx_g2 of the zero vector gave NaN with MCW_OK, D(m) of a huge m
+ * Inf or a scaled value.  Now a direction off | |w|^2 - 1 | <= 2^-10 gives 0 and
+ * MCW_ERR_INPUT (the warps' rule), and a unit w the value it had. */
+static void function_directions(void) {
+    const double alpha[2] = {0.3, 0.3}, wi[3] = {0.0, 0.6, 0.8};
+    const double w[9] = {0.0, 0.0, 0.0, 0.0, 0.0, 1e30, 0.0, 0.6, 0.8};
+    const float alpha32[2] = {0.3f, 0.3f}, w32[6] = {0.0f, 0.0f, 0.0f, 0.0f, 0.0f, 2.0f};
+    double out[3];
+    float out32[2];
+    int s;
+    s = mcw_ggx_lambda_f64_n(3, w, alpha, out);
+    check(s == MCW_ERR_INPUT && out[0] == 0 && out[1] == 0 &&
+              out[2] == mcw_ggx_lambda_f64(mcw_make_vec3_f64(0.0, 0.6, 0.8), mcw_make_vec2_f64(0.3, 0.3)),
+          "ggx_lambda of 0 and 1e30 z: 0, MCW_ERR_INPUT; unit w unchanged", "ggx_lambda");
+    s = mcw_ggx_g1_f64_n(3, w, alpha, out);
+    check(s == MCW_ERR_INPUT && out[0] == 0 && out[1] == 0 && out[2] > 0 && out[2] <= 1,
+          "ggx_g1 of the zero vector: 0, MCW_ERR_INPUT", "ggx_g1");
+    s = mcw_ggx_g2_f64_n(3, w, alpha, wi, out);
+    check(s == MCW_ERR_INPUT && out[0] == 0 && out[1] == 0 && out[2] > 0 && out[2] <= 1,
+          "ggx_g2 of the zero vector: 0, MCW_ERR_INPUT", "ggx_g2");
+    s = mcw_ggx_d_f64_n(3, w, alpha, out);
+    check(s == MCW_ERR_INPUT && out[0] == 0 && out[1] == 0 && isfinite(out[2]) && out[2] > 0,
+          "ggx_d of a huge m: 0, MCW_ERR_INPUT", "ggx_d");
+    s = mcw_beckmann_d_f32_n(2, w32, alpha32, out32);
+    check(s == MCW_ERR_INPUT && out32[0] == 0 && out32[1] == 0,
+          "beckmann_d of (0, 0, 0), (0, 0, 2): 0, MCW_ERR_INPUT", "beckmann_d");
+}
+
+/* fuzz_warps: a direction pdf at a point with a NaN component gave Inf (Phong and
+ * blinn_phong_d of (NaN, 1.0000000000000002, 2), exponent 1e4: the body reads only z, and
+ * the unit check lets NaN through); non-finite points give NaN or a clamped value. */
+static void nan_component_pdf(void) {
+    const double w[6] = {NAN, 1.0000000000000002, 2.0, 0.0, 0.6, 0.8};
+    double p[2], d[2];
+    int s = mcw_square_to_phong_lobe_pdf_f64_n(2, w, 1e4, p);
+    int t = mcw_blinn_phong_d_f64_n(2, w, 1e4, d);
+    check(s == MCW_ERR_INPUT && isnan(p[0]) && isfinite(p[1]) && p[1] >= 0,
+          "Phong pdf of (NaN, 1, 2): NaN, MCW_ERR_INPUT", "phong_pdf");
+    check(t == MCW_ERR_INPUT && isnan(d[0]) && isfinite(d[1]) && d[1] >= 0,
+          "blinn_phong_d of (NaN, 1, 2): NaN, MCW_ERR_INPUT", "blinn_phong_d");
+}
+
+/* fuzz_warps: a float32 axis so small that its squares are denormal, (6.7e-23, 1.7e-36,
+ * -3.8e-36), was normalised to length 1.03: the cone's samples were not unit vectors, and
+ * their pdf 0 and inverse NaN (MCW_ERR_INPUT).  The axis is now rescaled first. */
+static void tiny_axis(void) {
+    const float axis[3] = {6.6848931389093421e-23f, 1.7384289024814474e-36f, -3.799935080446708e-36f};
+    const float u[2] = {0.015692234039306641f, 0.5f};
+    const double axis64[3] = {1e-300, 0.0, 1e-310};
+    const double u64[2] = {0.25, 0.5};
+    float w[3], p[1], v[2];
+    double w64[3], len64;
+    float len;
+    check(mcw_square_to_uniform_cone_axis_f32_n(1, u, 0.38670402765274048f, axis, w) == MCW_OK,
+          "tiny axis: MCW_OK", "cone_axis");
+    len = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+    check(fabsf(len - 1) < 1e-6f, "tiny axis: a unit sample", "cone_axis");
+    check(mcw_square_to_uniform_cone_axis_pdf_f32_n(1, w, 0.38670402765274048f, axis, p) == MCW_OK &&
+              isfinite(p[0]) && p[0] > 0 &&
+              mcw_uniform_cone_axis_to_square_f32_n(1, w, 0.38670402765274048f, axis, v) == MCW_OK &&
+              v[0] >= 0 && v[0] < 1 && v[1] >= 0 && v[1] < 1,
+          "tiny axis: pdf > 0 and u in [0, 1) at the sample", "cone_axis");
+    check(mcw_square_to_uniform_cone_axis_f64_n(1, u64, 0.3, axis64, w64) == MCW_OK,
+          "tiny axis: MCW_OK (f64)", "cone_axis");
+    len64 = w64[0] * w64[0] + w64[1] * w64[1] + w64[2] * w64[2];
+    check(fabs(len64 - 1) < 1e-14, "tiny axis: a unit sample (f64)", "cone_axis");
 }
 
 int main(void) {
@@ -379,6 +468,10 @@ int main(void) {
     narrow_bins();
     exponential_scales();
     spherical_triangle_spread();
+    disk_far_off();
+    function_directions();
+    nan_component_pdf();
+    tiny_axis();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }
