@@ -369,6 +369,8 @@ static void spherical_triangle_spread(void) {
                   isfinite(qa[0]) && fabs(qb[0] / qa[0] - 1) < 1e-13,
               "spread vertices: the pdf of the normalised triangle (f64)", "spherical_triangle");
     }
+}
+
 /* fuzz_warps: the concentric disk's inverse of a point so far off the disk that |p|^2
  * overflows, (-3.4e38, 0) in float32, gave NaN with MCW_OK (r = Inf, then 0 * Inf); a
  * point off the disk has a finite u in [0, 1 - ulp], the edge it is clamped to. */
@@ -459,6 +461,38 @@ static void tiny_axis(void) {
     check(fabs(len64 - 1) < 1e-14, "tiny axis: a unit sample (f64)", "cone_axis");
 }
 
+/* fuzz_warps probes (session 7): two off-support points far away gave NaN.
+ * square_to_bilinear_pdf at (FLT_MAX, FLT_MAX) / (DBL_MAX, DBL_MAX): the bilinear f
+ * overflowed to Inf - Inf and the off-square branch returned NaN for a NaN d; now 0.
+ * uniform_triangle_3d_to_square of (FLT_MAX, 0, 0) / (DBL_MAX, 0, 0): the edge functions
+ * overflowed and the map gave NaN; now a finite u in [0, 1 - ulp].  Reproducer
+ * parameters as found (corners, vertices). */
+static void far_off_points(void) {
+    const float c32[4] = {0.99999898672103882f, 3.1415927410125732f, 1.0000000031710769e-30f,
+                          0.0010000000474974513f};
+    const double c64[4] = {1.0000000000000013, 1.0000000000000002, 1.0000000000000013, 0.0};
+    const float p32[4] = {FLT_MAX, FLT_MAX, -FLT_MAX, -1e30f};
+    const double p64[4] = {DBL_MAX, DBL_MAX, -DBL_MAX, -1e30};
+    const float v32[9] = {1.0f, 0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 0.0f, 1.0f};
+    const double v64[9] = {-3.3306690738754696e-15, -3.3306690738754696e-15, -2.886579864025407e-15,
+                           0.7774963453412056, -3.3306690738754696e-15, 0.0,
+                           0.00067138648591935635, -3.3306690738754696e-15, -3.3306690738754696e-15};
+    const float x32[9] = {FLT_MAX, 0.0f, 0.0f, FLT_MAX, -FLT_MAX, 0.0f, 0.25f, 0.25f, 0.5f};
+    const double x64[9] = {DBL_MAX, 0.0, 0.0, DBL_MAX, -DBL_MAX, 0.0, -DBL_MAX, DBL_MAX, DBL_MAX};
+    float d32[2], u32[6];
+    double d64[2], u64[6];
+    int k, ok = 1;
+    check(mcw_square_to_bilinear_pdf_f32_n(2, p32, c32, d32) == MCW_OK && d32[0] == 0 && d32[1] == 0,
+          "far off the square: pdf 0 (f32)", "bilinear_pdf");
+    check(mcw_square_to_bilinear_pdf_f64_n(2, p64, c64, d64) == MCW_OK && d64[0] == 0 && d64[1] == 0,
+          "far off the square: pdf 0 (f64)", "bilinear_pdf");
+    check(mcw_uniform_triangle_3d_to_square_f32_n(3, x32, v32, u32) == MCW_OK &&
+              mcw_uniform_triangle_3d_to_square_f64_n(3, x64, v64, u64) == MCW_OK,
+          "far off the triangle: MCW_OK", "triangle_3d_inverse");
+    for (k = 0; k < 6; ++k) ok &= u32[k] >= 0 && u32[k] < 1 && u64[k] >= 0 && u64[k] < 1;
+    check(ok, "far off the triangle: u finite in [0, 1 - ulp]", "triangle_3d_inverse");
+}
+
 int main(void) {
     forged_header();
     cap_limits();
@@ -472,6 +506,7 @@ int main(void) {
     function_directions();
     nan_component_pdf();
     tiny_axis();
+    far_off_points();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

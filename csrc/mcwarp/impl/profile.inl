@@ -284,9 +284,11 @@ static inline MCW_VEC2 MCW_FN(mcw_square_to_bilinear)(MCW_VEC2 u, MCW_VEC4 corne
 static inline MCW_T MCW_FN(mcw_square_to_bilinear_pdf)(MCW_VEC2 p, MCW_VEC4 corners) {
     MCW_VEC4 c = MCW_FN(mcw__unit_corners)(corners);
     MCW_T f = (1 - p.y) * ((1 - p.x) * c.x + p.x * c.y) + p.y * ((1 - p.x) * c.z + p.x * c.w);
-    MCW_T d = f * (4 / ((c.x + c.y) + (c.z + c.w)));
+    MCW_T s = 4 / ((c.x + c.y) + (c.z + c.w)), d = f * s;
     int inside = p.x >= 0 && p.x <= 1 && p.y >= 0 && p.y <= 1;
-    return inside ? d : (p.x == p.x && p.y == p.y && d == d ? MCW_R(0.0) : MCW_NAN);
+    /* off the square: 0, NaN for corners out of range (s NaN); not d == d, which is NaN
+     * far off the square, where f overflows to Inf - Inf (found by fuzzing) */
+    return inside ? d : (p.x == p.x && p.y == p.y ? 0 * s : MCW_NAN);
 }
 
 /** Inverse of mcw_square_to_bilinear, in [0, 1 - ulp]^2: u.y the marginal cdf of y,

@@ -344,7 +344,18 @@ static inline MCW_T MCW_FN(mcw_square_to_uniform_triangle_3d_pdf)(MCW_VEC3 x,
 static inline MCW_VEC2 MCW_FN(mcw_uniform_triangle_3d_to_square)(MCW_VEC3 x,
                                                                  MCW_FN(mcw_triangle) tri) {
     MCW_VEC4 c = MCW_FN(mcw__triangle_coords)(x, tri);
-    return MCW_FN(mcw_uniform_triangle_to_square)(MCW_FN(mcw_make_vec2)(c.x, c.y));
+    /* A finite point far off (|x| ~ the largest finite) makes the edge functions +-Inf or
+     * NaN (Inf - Inf), and the map then NaN (found by fuzzing): the barycentrics are
+     * limited to [-L, L], L = 1 / sqrt(smallest normal), a NaN one (from overflow) to L,
+     * which only moves points at least ~1e19 triangle sizes away (their u is clamped
+     * anyway); subtracting z (0, or NaN for a non-finite x) keeps NaN for NaN input and
+     * the sign of a zero. */
+    const MCW_T L = 1 / MCW_SQRT_MIN;
+    MCW_T z = x.x * 0 + x.y * 0 + x.z * 0;
+    MCW_T bx = c.x < L ? c.x : L, by = c.y < L ? c.y : L;
+    bx = bx > -L ? bx : -L;
+    by = by > -L ? by : -L;
+    return MCW_FN(mcw_uniform_triangle_to_square)(MCW_FN(mcw_make_vec2)(bx - z, by - z));
 }
 
 /* ================================================================== spherical triangles
