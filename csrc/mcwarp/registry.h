@@ -54,7 +54,8 @@
       "three finite points p0, p1, p2, not collinear (|e1 x e2| > 8 ulp of |e1| |e2|)") \
     P(9, triangle, 9, "3x3", "",                                                       \
       "three finite vertices relative to the viewpoint, spanning a solid angle > 0 "   \
-      "(not within ulps of a hemisphere's great circle)")                              \
+      "(not within ulps of a hemisphere's great circle; the sines of the angles at "   \
+      "the first and third vertex >= 2^-63 / 2^-511)")                                 \
     P(10, rectangle, 9, "3x3", "",                                                     \
       "corner, edge_x, edge_y relative to the viewpoint: finite, edges non-zero and "  \
       "perpendicular (|ex.ey| <= 1e-4 |ex||ey|), the viewpoint off the plane (height " \

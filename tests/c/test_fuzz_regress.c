@@ -493,6 +493,32 @@ static void far_off_points(void) {
     check(ok, "far off the triangle: u finite in [0, 1 - ulp]", "triangle_3d_inverse");
 }
 
+/* fuzz_warps (a 100 s timed run, session 7): a float32 sliver, every vertex within 1e-19
+ * of the plane y = 0 through the viewpoint (solid angle 3.3e-20, the sines of the angles
+ * at A and C 6e-20 and 8e-20), was accepted and gave NaN samples (u = (0, 0) and most
+ * others).  Now the sines of those angles must be at least sqrt(smallest normal)
+ * (2^-63 / 2^-511): refused with the triangle's code; the float64 triangle (sines far
+ * above 2^-511) is still served, with finite unit samples. */
+static void sliver_refused(void) {
+    const float t32[9] = {-1.7881393432617188e-06f, 1.4012984643248171e-45f, 2.0f, 0.75f,
+                          1.0842021724855044e-19f, 0.0f, 0.53119140863418579f,
+                          1.0842021724855044e-19f, 0.6035153865814209f};
+    double t64[9], w64[3], p64[1];
+    const float u32[2] = {0.0f, 0.0f};
+    const double u64[2] = {0.3, 0.6};
+    float w32[3];
+    int k;
+    for (k = 0; k < 9; ++k) t64[k] = (double)t32[k];
+    check(mcw_square_to_spherical_triangle_f32_n(1, u32, t32, w32) ==
+              MCW_ERR_PARAM - MCW__PID_triangle,
+          "float32 sliver of angle sines 6e-20: refused", "spherical_triangle");
+    check(mcw_square_to_spherical_triangle_f64_n(1, u64, t64, w64) == MCW_OK &&
+              fabs(w64[0] * w64[0] + w64[1] * w64[1] + w64[2] * w64[2] - 1) < 1e-14 &&
+              mcw_square_to_spherical_triangle_pdf_f64_n(1, w64, t64, p64) == MCW_OK &&
+              p64[0] > 0 && isfinite(p64[0]),
+          "the same sliver in float64: served, unit sample, pdf > 0", "spherical_triangle");
+}
+
 int main(void) {
     forged_header();
     cap_limits();
@@ -507,6 +533,7 @@ int main(void) {
     nan_component_pdf();
     tiny_axis();
     far_off_points();
+    sliver_refused();
     printf("test_fuzz_regress: %d passed, %d failed\n", passed, failed);
     return failed != 0;
 }

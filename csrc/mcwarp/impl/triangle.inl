@@ -632,8 +632,13 @@ static inline int MCW_FN(mcw_spherical_triangle_setup)(MCW_VEC3 p0, MCW_VEC3 p1,
     m_min = MCW_FN(mcw_dot)(m, c) < m_min ? MCW_FN(mcw_dot)(m, c) : m_min;
     out->m = m_min > MCW_R(0.0625) * mm ? m : MCW_FN(mcw_make_vec3)(0, 0, 0);
     /* validity: omega representable with a finite reciprocal and room below it for the
-     * scaled equations, and, without the hemisphere test, every height above 4 slacks */
-    ok = ok && omega >= 16 * MCW_MIN_NORMAL && isfinite(out->inv_t) &&
+     * scaled equations, the sines of the angles at A and C at least sqrt(smallest
+     * normal) (2^-63 / 2^-511: their products with the sub-triangle's half angle must
+     * not underflow; a float32 sliver with angles of sine 6e-20 and 8e-20 gave NaN
+     * samples, found by fuzzing), and, without the hemisphere test, every height above
+     * 4 slacks */
+    ok = ok && omega >= 16 * MCW_MIN_NORMAL && out->sin_v[0] >= MCW_SQRT_MIN &&
+         out->sin_v[1] >= MCW_SQRT_MIN && isfinite(out->inv_t) &&
          isfinite(out->cot_half[0]) && isfinite(out->cot_half[1]) && isfinite(out->kt[0]) &&
          isfinite(out->kt[1]) && MCW_FN(mcw__finite3)(out->n_ab) && MCW_FN(mcw__finite3)(out->n_bc) &&
          MCW_FN(mcw__finite3)(out->n_ca) && isfinite(out->sin_v[0]) && isfinite(out->sin_v[1]) &&
