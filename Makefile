@@ -52,11 +52,16 @@ test:
 test-py: $(VENV)/.built
 	$(PY) -m pytest -q -n $(PYTEST_JOBS) --dist loadfile --durations=15 tests
 
-test-c: $(BUILD)/test_core test-headers test-select $(NONWARP_TESTS:%=$(BUILD)/test_%) $(BUILD)/test_threads $(BUILD)/test_edges
-	./$(BUILD)/test_core
-	./$(BUILD)/test_threads
-	./$(BUILD)/test_edges
-	for t in $(NONWARP_TESTS); do ./$(BUILD)/test_$$t || exit 1; done
+# Each C test program is a target of its own (test-c-run-<name>), so that `make -j2 test-c`
+# runs two at a time; each one's output goes to build/log/<name>.log and is printed whole
+# when it ends, and a failing program fails the target.  MCWARP_TEST_QUICK=1 in the
+# environment is the reduced mode of the large sweeps (tests/c/check.h).
+TEST_C_RUNS := $(addprefix test-c-run-,core threads edges $(NONWARP_TESTS))
+.PHONY: $(TEST_C_RUNS)
+test-c: test-headers test-select $(TEST_C_RUNS)
+$(TEST_C_RUNS): test-c-run-%: $(BUILD)/test_%
+	@mkdir -p $(BUILD)/log; ./$(BUILD)/test_$* >$(BUILD)/log/$*.log 2>&1; rc=$$?; \
+	  cat $(BUILD)/log/$*.log; test $$rc = 0 || { echo "FAILED: test_$* (exit $$rc)"; exit 1; }
 
 # Every module compiled once (all modules, no selection) and shared by the C tests.
 ALL_OBJ := $(SOURCES:csrc/%.c=$(BUILD)/all/%.o)
@@ -430,8 +435,8 @@ $(C_TESTS:%=valgrind-%): valgrind-%: $(BUILD)/test_%
 FUZZ_CC ?= clang
 FUZZ_HARNESSES := $(basename $(notdir $(wildcard tests/fuzz/fuzz_*.c)))
 FUZZ_SECONDS ?= 60
-# how long each harness runs: FUZZ_SECONDS of new mutations (make fuzz), or -runs=0 (make
-# fuzz-ci): every input of the checked-in corpus once, deterministic
+# how long each harness runs in `make fuzz`: FUZZ_SECONDS of new mutations (or any
+# libFuzzer limit, e.g. FUZZ_LIMIT=-runs=0: every input of the corpus once)
 FUZZ_LIMIT ?= -max_total_time=$(FUZZ_SECONDS)
 FUZZ_ARGS ?=
 FUZZ_BUILD := $(BUILD)/fuzz
@@ -463,8 +468,21 @@ fuzz: fuzz-build
 # The short pass of .ci/run: the checked-in corpus replayed, each input once (a timed run
 # mutates at random and can find a new open case on any day: that is `make fuzz`'s job,
 # not a gate that must be deterministic).
-fuzz-ci:
-	$(MAKE) --no-print-directory fuzz FUZZ_LIMIT=-runs=0
+# make fuzz-ci (.ci/run): per harness, the checked-in corpus replayed (each input once),
+# then FUZZ_CI_RUNS executions of mutations from it with a fixed seed into an empty
+# directory: bounded by a count, not a time, so the pass is the same on every run of a
+# given build (about 30 s in all here); any violation fails it (reproducer in build/fuzz/).
+FUZZ_CI_RUNS ?= 100000
+fuzz-ci: fuzz-build
+	@for h in $(FUZZ_HARNESSES); do \
+	  log=$(FUZZ_BUILD)/$$h-ci.log; rm -rf $(FUZZ_BUILD)/ci/$$h && mkdir -p $(FUZZ_BUILD)/ci/$$h; \
+	  ./$(FUZZ_BUILD)/$$h -runs=0 -artifact_prefix=$(FUZZ_BUILD)/ tests/fuzz/corpus/$$h >$$log 2>&1 && \
+	  ./$(FUZZ_BUILD)/$$h -seed=1 -runs=$(FUZZ_CI_RUNS) -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/ \
+	    $(FUZZ_BUILD)/ci/$$h tests/fuzz/corpus/$$h >>$$log 2>&1 || \
+	    { tail -40 $$log; echo "fuzz-ci: $$h FAILED (log: $$log; reproducer: $(FUZZ_BUILD)/crash-*)"; exit 1; }; \
+	  echo "fuzz-ci: $$h: `ls tests/fuzz/corpus/$$h | wc -l` corpus inputs replayed, then" \
+	    "`sed -n 's/^stat::number_of_executed_units: *//p' $$log | tail -1` executions from seed 1: clean"; \
+	done
 fuzz-merge: fuzz-build
 	@for h in $(FUZZ_HARNESSES); do \
 	  mkdir -p $(FUZZ_BUILD)/merged/$$h && rm -f $(FUZZ_BUILD)/merged/$$h/*; \

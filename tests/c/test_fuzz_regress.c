@@ -425,7 +425,7 @@ static void function_directions(void) {
  * blinn_phong_d of (NaN, 1.0000000000000002, 2), exponent 1e4: the body reads only z, and
  * the unit check lets NaN through); non-finite points give NaN or a clamped value. */
 static void nan_component_pdf(void) {
-    const double w[6] = {NAN, 1.0000000000000002, 2.0, 0.0, 0.6, 0.8};
+    const double w[6] = {(double)NAN, 1.0000000000000002, 2.0, 0.0, 0.6, 0.8};
     double p[2], d[2];
     int s = mcw_square_to_phong_lobe_pdf_f64_n(2, w, 1e4, p);
     int t = mcw_blinn_phong_d_f64_n(2, w, 1e4, d);
