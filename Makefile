@@ -45,8 +45,10 @@ $(VENV)/.built: $(VENV)/.deps $(HEADERS) $(SOURCES) python/mcwarp/_build.py setu
 # so the files that run `make` into a shared build directory (test_modules, test_render)
 # never race.  Every test seeds itself, so results do not depend on the distribution.
 PYTEST_JOBS ?= auto
+# plain `make test` compiles and runs the C tests on every core too (unless -j was given)
+JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 test:
-	@$(MAKE) --no-print-directory test-c
+	@$(MAKE) --no-print-directory $(if $(filter -j%,$(MAKEFLAGS)),,-j$(JOBS)) test-c
 	@$(MAKE) --no-print-directory test-py
 
 test-py: $(VENV)/.built
