@@ -467,22 +467,23 @@ fuzz: fuzz-build
 	  test $$rc = 0 || { tail -40 $(FUZZ_BUILD)/$$h.log; \
 	    echo "fuzz: $$h FAILED (log: $(FUZZ_BUILD)/$$h.log; reproducer: $(FUZZ_BUILD)/crash-*)"; exit 1; }; \
 	done
-# The short pass of .ci/run: the checked-in corpus replayed, each input once (a timed run
-# mutates at random and can find a new open case on any day: that is `make fuzz`'s job,
-# not a gate that must be deterministic).
-# make fuzz-ci (.ci/run): per harness, the checked-in corpus replayed (each input once),
-# then FUZZ_CI_RUNS executions of mutations from it with a fixed seed into an empty
-# directory: bounded by a count, not a time, so the pass is the same on every run of a
-# given build (about 30 s in all here); any violation fails it (reproducer in build/fuzz/).
+# make fuzz-ci (.ci/run): per harness, the checked-in corpus replayed (each input once) at
+# each ISA level of the batch kernels (MCWARP_ISA; a level this CPU lacks falls back to the
+# best one it has, a repeat), then FUZZ_CI_RUNS executions (the corpus's included) of
+# mutations from it with a fixed seed into an empty directory, at the CPU's level: bounded
+# by a count, not a time, so the pass is the same on every run of a given build (about
+# 30 s in all here); any violation fails it (reproducer in build/fuzz/).
 FUZZ_CI_RUNS ?= 100000
 fuzz-ci: fuzz-build
 	@for h in $(FUZZ_HARNESSES); do \
-	  log=$(FUZZ_BUILD)/$$h-ci.log; rm -rf $(FUZZ_BUILD)/ci/$$h && mkdir -p $(FUZZ_BUILD)/ci/$$h; \
-	  ./$(FUZZ_BUILD)/$$h -runs=0 -artifact_prefix=$(FUZZ_BUILD)/ tests/fuzz/corpus/$$h >$$log 2>&1 && \
+	  log=$(FUZZ_BUILD)/$$h-ci.log; rm -rf $(FUZZ_BUILD)/ci/$$h && mkdir -p $(FUZZ_BUILD)/ci/$$h; : >$$log; \
+	  for isa in portable avx2 avx512; do MCWARP_ISA=$$isa ./$(FUZZ_BUILD)/$$h -runs=0 \
+	    -artifact_prefix=$(FUZZ_BUILD)/ tests/fuzz/corpus/$$h >>$$log 2>&1 || \
+	    { tail -40 $$log; echo "fuzz-ci: $$h FAILED at MCWARP_ISA=$$isa (log: $$log)"; exit 1; }; done; \
 	  ./$(FUZZ_BUILD)/$$h -seed=1 -runs=$(FUZZ_CI_RUNS) -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/ \
 	    $(FUZZ_BUILD)/ci/$$h tests/fuzz/corpus/$$h >>$$log 2>&1 || \
 	    { tail -40 $$log; echo "fuzz-ci: $$h FAILED (log: $$log; reproducer: $(FUZZ_BUILD)/crash-*)"; exit 1; }; \
-	  echo "fuzz-ci: $$h: `ls tests/fuzz/corpus/$$h | wc -l` corpus inputs replayed, then" \
+	  echo "fuzz-ci: $$h: `ls tests/fuzz/corpus/$$h | wc -l` corpus inputs replayed at 3 levels, then" \
 	    "`sed -n 's/^stat::number_of_executed_units: *//p' $$log | tail -1` executions from seed 1: clean"; \
 	done
 fuzz-merge: fuzz-build

@@ -177,7 +177,8 @@ static inline MCW_T MCW_FN(mcw_ggx_d)(MCW_VEC3 m, MCW_VEC2 alpha) {
     return MCW_R(1.0) / (MCW_PI * alpha.x * alpha.y * s * s);
 }
 
-/** Smith's Lambda(w) of GGX (dimensionless), for a direction w (any length > 0):
+/** Smith's Lambda(w) of GGX (dimensionless), for a direction w (this scalar form: any
+ *  length > 0; the batch kernel and Python refuse non-unit w, as for every direction):
  *  Lambda = (sqrt(1 + (ax^2 wx^2 + ay^2 wy^2) / wz^2) - 1) / 2, Heitz, Understanding the
  *  Masking-Shadowing Function in Microfacet-Based BRDFs, JCGT 3(2) 2014, eq. 86, in the
  *  form P / (2 z (z + sqrt(z^2 + P))) that does not cancel; symmetric in w.z (as PBRT-v4's
@@ -190,8 +191,8 @@ static inline MCW_T MCW_FN(mcw_ggx_lambda)(MCW_VEC3 w, MCW_VEC2 alpha) {
     return MCW_FN(mcw__ggx_lambda_pz)(MCW_FN(mcw__ggx_proj)(v, alpha), MCW_FABS(v.z));
 }
 
-/** Smith's masking function G1(w) = 1 / (1 + Lambda(w)) of GGX, for a direction w (any
- *  length > 0), in [0, 1]: 2 |wz| / (|wz| + sqrt(wz^2 + ax^2 wx^2 + ay^2 wy^2)) (w unit),
+/** Smith's masking function G1(w) = 1 / (1 + Lambda(w)) of GGX, for a direction w (this
+ *  scalar form: any length > 0; the batch kernel and Python refuse non-unit w), in [0, 1]: 2 |wz| / (|wz| + sqrt(wz^2 + ax^2 wx^2 + ay^2 wy^2)) (w unit),
  *  which is 0 at the horizon without a 0/0.  Heitz 2014 (JCGT 3(2)), eq. 43 and 86;
  *  symmetric in w.z.  alpha in [1e-4, 1e4]. */
 static inline MCW_T MCW_FN(mcw_ggx_g1)(MCW_VEC3 w, MCW_VEC2 alpha) {
