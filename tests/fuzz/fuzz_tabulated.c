@@ -8,25 +8,6 @@
 #include <float.h>
 #include <math.h>
 
-#include "fuzz_common.h"
-
-#define MCW_PREC 32
-#include "mcwarp/impl/prec_begin.h"
-#include "fuzz_tabulated_body.h"
-#include "mcwarp/impl/prec_end.h"
-#define MCW_PREC 64
-#include "mcwarp/impl/prec_begin.h"
-#include "fuzz_tabulated_body.h"
-#include "mcwarp/impl/prec_end.h"
-
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
-    fz_in in;
-    in.p = data;
-    in.n = size;
-    if (fz_u8(&in) & 1u)
-        fzt_run_f64(&in);
-    else
-        fzt_run_f32(&in);
-    return 0;
-}
+#define FZ_BODY "fuzz_tabulated_body.h"
+#define FZ_RUN fzt_run
+#include "fuzz_main.h"

@@ -11,29 +11,10 @@
 #include <float.h>
 #include <math.h>
 
-#include "fuzz_common.h"
-
 enum { FZ_FWD, FZ_PDF, FZ_INV, FZ_FUNC };
 /* classes of input points (fuzz_warps_body.h, fz_classify) */
 enum { FZ_GOOD, FZ_NONFINITE, FZ_NONUNIT, FZ_BADU };
 
-#define MCW_PREC 32
-#include "mcwarp/impl/prec_begin.h"
-#include "fuzz_warps_body.h"
-#include "mcwarp/impl/prec_end.h"
-#define MCW_PREC 64
-#include "mcwarp/impl/prec_begin.h"
-#include "fuzz_warps_body.h"
-#include "mcwarp/impl/prec_end.h"
-
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) {
-    fz_in in;
-    in.p = data;
-    in.n = size;
-    if (fz_u8(&in) & 1u)
-        fz_run_f64(&in);
-    else
-        fz_run_f32(&in);
-    return 0;
-}
+#define FZ_BODY "fuzz_warps_body.h"
+#define FZ_RUN fz_run
+#include "fuzz_main.h"
